@@ -14,9 +14,9 @@ function(fandeck_add_test name)
   target_compile_definitions(${name} PRIVATE
     FANDECK_TRACES="${PROJECT_SOURCE_DIR}/tests/traces"
     FANDECK_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-    FANDECK_BINARY_DIR="${PROJECT_BINARY_DIR}")
-  catch_discover_tests(${name} TEST_PREFIX "${name}: "
-    PROPERTIES ENVIRONMENT "FANDECK_BIN=$<TARGET_FILE_DIR:fandeck>/fandeck")
+    FANDECK_BINARY_DIR="${PROJECT_BINARY_DIR}"
+    FANDECK_BIN="$<TARGET_FILE:fandeck>")
+  catch_discover_tests(${name} TEST_PREFIX "${name}: ")
 endfunction()
 
 # One folder of tests per stage, each owned with its stage.

@@ -1,0 +1,24 @@
+# The fandeck executable: event sources, the MT decoder, config, main loop,
+# gesture->intent binding, control socket, systemd integration.
+pkg_check_modules(LIBEVDEV REQUIRED IMPORTED_TARGET libevdev)
+pkg_check_modules(LIBINPUT REQUIRED IMPORTED_TARGET libinput)
+pkg_check_modules(LIBUDEV REQUIRED IMPORTED_TARGET libudev)
+pkg_check_modules(MTDEV REQUIRED IMPORTED_TARGET mtdev)
+pkg_check_modules(LIBSYSTEMD REQUIRED IMPORTED_TARGET libsystemd)
+find_package(yaml-cpp REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(CLI11 REQUIRED)
+
+# Everything but main() lives in the library, so tests link the real code.
+add_library(fandeck_daemon STATIC
+  placeholder.cpp
+)
+target_include_directories(fandeck_daemon PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(fandeck_daemon PUBLIC
+  fandeck_gestures fandeck_physics fandeck_renderer
+  PkgConfig::LIBEVDEV PkgConfig::LIBINPUT PkgConfig::LIBUDEV PkgConfig::MTDEV
+  PkgConfig::LIBSYSTEMD yaml-cpp nlohmann_json::nlohmann_json CLI11::CLI11)
+
+add_executable(fandeck main.cpp)
+target_link_libraries(fandeck PRIVATE fandeck_daemon)
+install(TARGETS fandeck RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -1,0 +1,1 @@
+// Replaced as the daemon library grows.
