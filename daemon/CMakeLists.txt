@@ -11,7 +11,16 @@ find_package(CLI11 REQUIRED)
 
 # Everything but main() lives in the library, so tests link the real code.
 add_library(fandeck_daemon STATIC
-  placeholder.cpp
+  input_device.cpp
+  recording.cpp
+  evemu.cpp
+  libinput_record.cpp
+  protocol_a.cpp
+  mt_decoder.cpp
+  frame_json.cpp
+  evdev_source.cpp
+  libinput_seat.cpp
+  commands_input.cpp
 )
 target_include_directories(fandeck_daemon PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(fandeck_daemon PUBLIC

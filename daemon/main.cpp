@@ -1,8 +1,20 @@
-#include <CLI/CLI.hpp>
+// fandeck: the touch-table fan deck. See README.md and DESIGN.md.
+#include <iostream>
+
+#include "daemon/commands.h"
 
 int main(int argc, char** argv) {
-  CLI::App app{"fandeck: touch-table fan deck"};
+  CLI::App app{"fandeck: a touch-table fan deck (gesture daemon + UI physics)"};
   app.require_subcommand(1);
-  CLI11_PARSE(app, argc, argv);
-  return 0;
+  int result = fandeck::exit_ok;
+  fandeck::add_input_commands(app, &result);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e) == 0 ? 0 : fandeck::exit_failure;
+  } catch (const std::exception& e) {
+    std::cerr << "fandeck: " << e.what() << "\n";
+    return fandeck::exit_failure;
+  }
+  return result;
 }

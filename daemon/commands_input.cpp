@@ -1,0 +1,110 @@
+// fandeck frames | convert | devices: the input stage on its own.
+#include <linux/input.h>
+
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+
+#include "daemon/commands.h"
+#include "daemon/frame_json.h"
+#include "daemon/libinput_seat.h"
+#include "daemon/mt_decoder.h"
+#include "daemon/protocol_a.h"
+#include "daemon/recording.h"
+
+namespace fandeck {
+
+namespace {
+
+// "WxH" in millimetres, e.g. 520x290.
+bool parse_size(const std::string& s, SurfaceSize& out) {
+  double w = 0, h = 0;
+  char x = 0, extra = 0;
+  if (std::sscanf(s.c_str(), "%lf%c%lf%c", &w, &x, &h, &extra) != 3 || (x != 'x' && x != 'X') ||
+      !(w > 0) || !(h > 0) || w > 1e5 || h > 1e5)
+    return false;
+  out = {w, h};
+  return true;
+}
+
+struct InputArgs {
+  std::string path, desc, surface;
+};
+
+void add_input_args(CLI::App* cmd, InputArgs& a) {
+  cmd->add_option("FILE", a.path, "libinput record YAML or evemu recording")->required();
+  cmd->add_option("--desc", a.desc, "evemu .desc file of a split recording (FILE holds the events)");
+  cmd->add_option("--surface-mm", a.surface,
+                  "physical size WxH in mm, for devices that report resolution 0");
+}
+
+int frames(const InputArgs& a) {
+  try {
+    DecoderOptions opt;
+    if (!a.surface.empty() && !parse_size(a.surface, opt.surface_mm)) {
+      std::cerr << "fandeck frames: --surface-mm must be WxH in millimetres, got '" << a.surface << "'\n";
+      return exit_bad_input;
+    }
+    Recording rec = read_recording(a.path, a.desc);
+    MtDecoder decoder(rec.device, opt);
+    for (const RawEvent& e : rec.events)
+      if (auto f = decoder.feed(e)) std::cout << to_json(*f).dump() << '\n';
+    std::cout.flush();
+    if (rec.damage) {
+      std::cerr << *rec.damage << " (decoded " << rec.events.size()
+                << " events up to here; the rest is lost)\n";
+      return exit_bad_input;
+    }
+    return exit_ok;
+  } catch (const InputError& e) {
+    std::cerr << e.what() << '\n';
+    return exit_bad_input;
+  }
+}
+
+int convert(const InputArgs& a, const std::string& out_path, bool slots) {
+  try {
+    Recording rec = read_recording(a.path, a.desc);
+    if (slots && rec.device.is_protocol_a()) rec = to_protocol_b(rec);
+    std::ofstream file;
+    if (out_path != "-") {
+      file.open(out_path);
+      if (!file) {
+        std::cerr << out_path << ": cannot write\n";
+        return exit_failure;
+      }
+    }
+    write_libinput_record(rec, out_path == "-" ? std::cout : file);
+    if (rec.damage) {
+      std::cerr << *rec.damage << " (converted the events before it)\n";
+      return exit_bad_input;
+    }
+    return exit_ok;
+  } catch (const InputError& e) {
+    std::cerr << e.what() << '\n';
+    return exit_bad_input;
+  }
+}
+
+}  // namespace
+
+void add_input_commands(CLI::App& app, int* result) {
+  static InputArgs frames_args, convert_args;
+  static std::string out_path = "-";
+  static bool slots = false;
+
+  auto* f = app.add_subcommand("frames", "Decode a recording into touch frames, one JSON line each");
+  add_input_args(f, frames_args);
+  f->callback([result] { *result = frames(frames_args); });
+
+  auto* c = app.add_subcommand("convert", "Convert a recording to libinput record YAML");
+  add_input_args(c, convert_args);
+  c->add_option("-o,--output", out_path, "output file (default: stdout)");
+  c->add_flag("--slots", slots, "turn protocol A (SYN_MT_REPORT) into slotted protocol B, via mtdev");
+  c->callback([result] { *result = convert(convert_args, out_path, slots); });
+
+  auto* d = app.add_subcommand("devices", "List the touch devices libinput sees on seat0");
+  d->callback([result] { *result = list_touch_devices(std::cout, std::cerr); });
+}
+
+}  // namespace fandeck

@@ -1,1 +1,0 @@
-// Replaced as the daemon library grows.

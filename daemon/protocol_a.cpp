@@ -1,0 +1,71 @@
+#include "daemon/protocol_a.h"
+
+#include <linux/input.h>
+#include <mtdev-plumbing.h>
+#include <mtdev.h>
+
+namespace fandeck {
+
+namespace {
+void delete_mtdev(::mtdev* m) {
+  if (m) mtdev_delete(m);
+}
+}  // namespace
+
+ProtocolA::ProtocolA(const DeviceInfo& device) : mtdev_(mtdev_new(), delete_mtdev) {
+  ::mtdev* m = mtdev_.get();
+  if (!m || mtdev_init(m) != 0) throw InputError(device.name, "cannot initialise mtdev");
+  // No file descriptor to ask: describe the device to mtdev by hand.
+  for (auto& [code, a] : device.abs) {
+    if (code < ABS_MT_TOUCH_MAJOR || code > ABS_MT_TOOL_Y) continue;
+    mtdev_set_mt_event(m, code, 1);
+    mtdev_set_abs_minimum(m, code, a.minimum);
+    mtdev_set_abs_maximum(m, code, a.maximum);
+    mtdev_set_abs_fuzz(m, code, a.fuzz);
+    mtdev_set_abs_resolution(m, code, a.resolution);
+  }
+  m->caps.has_mtdata = 1;
+  m->caps.has_slot = 0;
+  m->caps.slot.minimum = 0;
+  m->caps.slot.maximum = slots - 1;
+}
+
+ProtocolA::~ProtocolA() = default;
+
+void ProtocolA::put(const RawEvent& ev, std::vector<RawEvent>& out) {
+  input_event in{};
+  in.input_event_sec = static_cast<decltype(in.input_event_sec)>(ev.t_us / 1'000'000);
+  in.input_event_usec = static_cast<decltype(in.input_event_usec)>(ev.t_us % 1'000'000);
+  in.type = ev.type;
+  in.code = ev.code;
+  in.value = ev.value;
+  mtdev_put_event(mtdev_.get(), &in);
+  while (!mtdev_empty(mtdev_.get())) {
+    input_event o{};
+    mtdev_get_event(mtdev_.get(), &o);
+    out.push_back({static_cast<std::int64_t>(o.input_event_sec) * 1'000'000 + o.input_event_usec,
+                   o.type, o.code, o.value});
+  }
+}
+
+DeviceInfo ProtocolA::slotted(const DeviceInfo& device) {
+  DeviceInfo d = device;
+  d.abs[ABS_MT_SLOT] = AbsAxis{0, 0, slots - 1, 0, 0, 0};
+  d.abs[ABS_MT_TRACKING_ID] = AbsAxis{0, 0, 65535, 0, 0, 0};
+  d.codes[EV_ABS].insert(ABS_MT_SLOT);
+  d.codes[EV_ABS].insert(ABS_MT_TRACKING_ID);
+  return d;
+}
+
+Recording to_protocol_b(const Recording& rec) {
+  Recording b;
+  b.path = rec.path;
+  b.format = rec.format;
+  b.damage = rec.damage;
+  b.device = ProtocolA::slotted(rec.device);
+  ProtocolA conv(rec.device);
+  for (const RawEvent& e : rec.events) conv.put(e, b.events);
+  return b;
+}
+
+}  // namespace fandeck
