@@ -74,11 +74,21 @@ std::optional<TouchFrame> MtDecoder::feed(const RawEvent& ev) {
     if (ev.type == EV_SYN && ev.code == SYN_REPORT && ev.value == 0) dropping_ = false;
     return std::nullopt;
   }
+  // A protocol-A frame lists every contact, moved or not; mtdev passes on
+  // only changes, so remember that the device did report touches.
+  if (ev.type == EV_SYN && ev.code == SYN_MT_REPORT) touch_data_ = true;
   converted_.clear();
   protocol_a_->put(ev, converted_);
   std::optional<TouchFrame> frame;
-  for (const RawEvent& b : converted_)
+  bool reported = false;
+  for (const RawEvent& b : converted_) {
+    reported |= b.type == EV_SYN && b.code == SYN_REPORT;
     if (auto f = feed_slotted(b)) frame = std::move(f);
+  }
+  // mtdev swallows a frame in which nothing changed; the device still said
+  // its contacts were there.
+  if (!reported && ev.type == EV_SYN && ev.code == SYN_REPORT && ev.value == 0)
+    frame = feed_slotted(ev);
   return frame;
 }
 
