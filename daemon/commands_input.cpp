@@ -46,6 +46,7 @@ int frames(const InputArgs& a) {
       return exit_bad_input;
     }
     Recording rec = read_recording(a.path, a.desc);
+    opt.source = a.path;
     MtDecoder decoder(rec.device, opt);
     for (const RawEvent& e : rec.events)
       if (auto f = decoder.feed(e)) std::cout << to_json(*f).dump() << '\n';

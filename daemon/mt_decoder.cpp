@@ -30,8 +30,9 @@ MtDecoder::MtDecoder(const DeviceInfo& device, DecoderOptions options)
   multitouch_ = device.is_multitouch();
   const AbsAxis* x = device.axis(multitouch_ ? ABS_MT_POSITION_X : ABS_X);
   const AbsAxis* y = device.axis(multitouch_ ? ABS_MT_POSITION_Y : ABS_Y);
-  if (!x || !y) throw InputError(device.name.empty() ? "device" : device.name,
-                                 "not a touch device: no ABS_MT_POSITION_X/Y or ABS_X/Y axes");
+  if (!x || !y)
+    throw InputError(!options.source.empty() ? options.source : device.name.empty() ? "device" : device.name,
+                     "not a touch device: no ABS_MT_POSITION_X/Y or ABS_X/Y axes");
   ax_ = *x;
   ay_ = *y;
   double wu = std::max(1, ax_.maximum - ax_.minimum), hu = std::max(1, ay_.maximum - ay_.minimum);

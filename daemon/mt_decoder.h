@@ -26,6 +26,7 @@
 #include <cstdint>
 #include <memory>
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "daemon/input_device.h"
@@ -36,6 +37,7 @@ namespace fandeck {
 
 struct DecoderOptions {
   SurfaceSize surface_mm{};  // fallback for resolution 0; {0,0} = nominal
+  std::string source;        // named in errors (a path); default: the device name
 };
 
 class MtDecoder {

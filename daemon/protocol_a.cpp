@@ -4,6 +4,8 @@
 #include <mtdev-plumbing.h>
 #include <mtdev.h>
 
+#include <algorithm>
+
 namespace fandeck {
 
 namespace {
@@ -40,11 +42,24 @@ void ProtocolA::put(const RawEvent& ev, std::vector<RawEvent>& out) {
   in.code = ev.code;
   in.value = ev.value;
   mtdev_put_event(mtdev_.get(), &in);
+  const std::size_t first = out.size();
   while (!mtdev_empty(mtdev_.get())) {
     input_event o{};
     mtdev_get_event(mtdev_.get(), &o);
     out.push_back({static_cast<std::int64_t>(o.input_event_sec) * 1'000'000 + o.input_event_usec,
                    o.type, o.code, o.value});
+  }
+  // mtdev sends a slot's tracking id after its position; the kernel, and
+  // tools written against it (libinput's), expect it first.
+  auto begin = out.begin() + static_cast<std::ptrdiff_t>(first);
+  while (begin != out.end()) {
+    auto end = std::find_if(begin + 1, out.end(), [](const RawEvent& e) {
+      return e.type == EV_ABS && e.code == ABS_MT_SLOT;
+    });
+    std::stable_partition(begin, end, [](const RawEvent& e) {
+      return e.type == EV_ABS && (e.code == ABS_MT_SLOT || e.code == ABS_MT_TRACKING_ID);
+    });
+    begin = end;
   }
 }
 

@@ -1,0 +1,11 @@
+fandeck_add_test(test-input
+  SOURCES trace_util.cpp test_decoder.cpp test_recordings.cpp test_traces.cpp
+  LIBS fandeck_daemon)
+
+# Live sources need a kernel: /dev/uinput. Where it is missing the test
+# prints "SKIP:" and CTest reports it as skipped.
+add_executable(test-live-sources trace_util.cpp test_live_sources.cpp)
+target_link_libraries(test-live-sources PRIVATE fandeck_catch_main fandeck_daemon)
+target_compile_definitions(test-live-sources PRIVATE FANDECK_TRACES="${PROJECT_SOURCE_DIR}/tests/traces")
+add_test(NAME test-live-sources COMMAND test-live-sources)
+set_tests_properties(test-live-sources PROPERTIES SKIP_REGULAR_EXPRESSION "SKIP:")
