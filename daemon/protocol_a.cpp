@@ -10,7 +10,7 @@ namespace fandeck {
 
 namespace {
 void delete_mtdev(::mtdev* m) {
-  if (m) mtdev_delete(m);
+  if (m) mtdev_close_delete(m);  // close frees what mtdev_init allocated
 }
 }  // namespace
 
