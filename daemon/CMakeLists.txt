@@ -21,6 +21,10 @@ add_library(fandeck_daemon STATIC
   evdev_source.cpp
   libinput_seat.cpp
   commands_input.cpp
+  cli_input.cpp
+  gesture_json.cpp
+  replay_clock.cpp
+  commands_gestures.cpp
 )
 target_include_directories(fandeck_daemon PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(fandeck_daemon PUBLIC

@@ -1,10 +1,10 @@
 // fandeck frames | convert | devices: the input stage on its own.
 #include <linux/input.h>
 
-#include <cstdio>
 #include <fstream>
 #include <iostream>
 
+#include "daemon/cli_input.h"
 #include "daemon/commands.h"
 #include "daemon/frame_json.h"
 #include "daemon/libinput_seat.h"
@@ -16,37 +16,10 @@ namespace fandeck {
 
 namespace {
 
-// "WxH" in millimetres, e.g. 520x290.
-bool parse_size(const std::string& s, SurfaceSize& out) {
-  double w = 0, h = 0;
-  char x = 0, extra = 0;
-  if (std::sscanf(s.c_str(), "%lf%c%lf%c", &w, &x, &h, &extra) != 3 || (x != 'x' && x != 'X') ||
-      !(w > 0) || !(h > 0) || w > 1e5 || h > 1e5)
-    return false;
-  out = {w, h};
-  return true;
-}
-
-struct InputArgs {
-  std::string path, desc, surface;
-};
-
-void add_input_args(CLI::App* cmd, InputArgs& a) {
-  cmd->add_option("FILE", a.path, "libinput record YAML or evemu recording")->required();
-  cmd->add_option("--desc", a.desc, "evemu .desc file of a split recording (FILE holds the events)");
-  cmd->add_option("--surface-mm", a.surface,
-                  "physical size WxH in mm, for devices that report resolution 0");
-}
-
 int frames(const InputArgs& a) {
   try {
     DecoderOptions opt;
-    if (!a.surface.empty() && !parse_size(a.surface, opt.surface_mm)) {
-      std::cerr << "fandeck frames: --surface-mm must be WxH in millimetres, got '" << a.surface << "'\n";
-      return exit_bad_input;
-    }
-    Recording rec = read_recording(a.path, a.desc);
-    opt.source = a.path;
+    Recording rec = open_recording(a, opt);
     MtDecoder decoder(rec.device, opt);
     for (const RawEvent& e : rec.events)
       if (auto f = decoder.feed(e)) std::cout << to_json(*f).dump() << '\n';

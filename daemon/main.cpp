@@ -8,6 +8,7 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   int result = fandeck::exit_ok;
   fandeck::add_input_commands(app, &result);
+  fandeck::add_gesture_commands(app, &result);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -1,0 +1,25 @@
+// What every subcommand that reads a recording shares: its arguments, and
+// turning them into a recording plus decoder options.
+#pragma once
+
+#include <CLI/CLI.hpp>
+#include <string>
+
+#include "daemon/mt_decoder.h"
+#include "daemon/recording.h"
+
+namespace fandeck {
+
+struct InputArgs {
+  std::string path, desc, surface;
+};
+
+void add_input_args(CLI::App* cmd, InputArgs& a);
+
+// "WxH" with positive numbers (millimetres or pixels).
+bool parse_size(const std::string& s, double& w, double& h);
+
+// Reads the recording; throws InputError (also for a bad --surface-mm).
+Recording open_recording(const InputArgs& a, DecoderOptions& options);
+
+}  // namespace fandeck
