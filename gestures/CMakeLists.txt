@@ -1,3 +1,6 @@
 # TouchFrames in, gestures out. Depends on nothing but the standard library.
-add_library(fandeck_gestures INTERFACE)
-target_include_directories(fandeck_gestures INTERFACE ${PROJECT_SOURCE_DIR})
+add_library(fandeck_gestures STATIC
+  gesture.cpp
+  recognizer.cpp
+  velocity_tracker.cpp)
+target_include_directories(fandeck_gestures PUBLIC ${PROJECT_SOURCE_DIR})

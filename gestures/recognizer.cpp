@@ -1,0 +1,507 @@
+#include "gestures/recognizer.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+namespace fandeck {
+
+namespace {
+
+bool finite(const Contact& c) {
+  return std::isfinite(c.x_mm) && std::isfinite(c.y_mm) && std::isfinite(c.nx) && std::isfinite(c.ny);
+}
+
+double wrap_angle(double a) {  // to (-pi, pi]
+  a = std::remainder(a, 2 * std::numbers::pi);
+  return a <= -std::numbers::pi ? a + 2 * std::numbers::pi : a;
+}
+
+std::int64_t ms(std::int64_t v) { return v * 1000; }
+
+}  // namespace
+
+std::string_view to_string(GroupState state) {
+  switch (state) {
+    case GroupState::idle: return "idle";
+    case GroupState::touch: return "touch";
+    case GroupState::second_touch: return "second_touch";
+    case GroupState::drag: return "drag";
+    case GroupState::long_pressed: return "long_pressed";
+    case GroupState::two_down: return "two_down";
+    case GroupState::hold2: return "hold2";
+    case GroupState::done: return "done";
+  }
+  return "unknown";
+}
+
+std::string_view to_string(GroupEvent event) {
+  switch (event) {
+    case GroupEvent::down: return "down";
+    case GroupEvent::join: return "join";
+    case GroupEvent::slop: return "slop";
+    case GroupEvent::frame: return "frame";
+    case GroupEvent::long_press_timeout: return "long_press_timeout";
+    case GroupEvent::hold2_timeout: return "hold2_timeout";
+    case GroupEvent::lift: return "lift";
+    case GroupEvent::cancel: return "cancel";
+  }
+  return "unknown";
+}
+
+Recognizer::Recognizer(RecognizerConfig config, HitTest hit_test, BindingsOf bindings)
+    : config_(config), hit_test_(std::move(hit_test)), bindings_(std::move(bindings)) {}
+
+std::vector<Gesture> Recognizer::feed(const TouchFrame& frame) {
+  std::vector<Gesture> out;
+  feed(frame, out);
+  return out;
+}
+
+std::vector<Gesture> Recognizer::tick(std::int64_t t_us) {
+  std::vector<Gesture> out;
+  tick(t_us, out);
+  return out;
+}
+
+void Recognizer::reset() {
+  tracks_.clear();
+  groups_.clear();
+  pending_taps_.clear();
+}
+
+void Recognizer::tick(std::int64_t t_us, std::vector<Gesture>& out) {
+  if (started_ && t_us < last_t_) return;  // the clock never runs backwards
+  last_t_ = t_us;
+  started_ = true;
+  expire(t_us, out);
+}
+
+void Recognizer::feed(const TouchFrame& frame, std::vector<Gesture>& out) {
+  // Timestamps that go backwards (across devices, after a resync) are held
+  // at the newest time seen, so durations never turn negative.
+  const std::int64_t t = started_ ? std::max(frame.t_us, last_t_) : frame.t_us;
+  last_t_ = t;
+  started_ = true;
+  expire(t, out);
+
+  for (Group& g : groups_) g.alive_this_frame = false;
+  seen_.clear();
+  for (const Contact& c : frame.contacts) {
+    if (!seen_.insert(c.id).second) continue;  // a duplicated id: keep the first
+    auto it = tracks_.find(c.id);
+    const bool tracked = it != tracks_.end();
+    if (c.palm) {  // never a gesture; a finger that turns into a palm is cancelled
+      if (tracked) lift(c.id, true, t, out);
+      continue;
+    }
+    if (c.state == ContactState::up) {
+      if (tracked) lift(c.id, c.cancelled, t, out);
+      continue;
+    }
+    if (!tracked) {
+      if (finite(c)) land(c.id, c, t, out);
+      continue;
+    }
+    Track& track = it->second;
+    if (finite(c)) {
+      track.now = {c.x_mm, c.y_mm, c.nx, c.ny};
+      track.velocity.add(t, c.x_mm, c.y_mm, c.nx, c.ny);
+    }
+    if (Group* g = group_of_contact(c.id)) g->alive_this_frame = true;
+  }
+
+  // A contact that is no longer listed was lost without an up: cancel it.
+  std::vector<std::int32_t> lost;
+  for (const auto& [id, track] : tracks_)
+    if (!seen_.contains(id)) lost.push_back(id);
+  std::sort(lost.begin(), lost.end());
+  for (std::int32_t id : lost) lift(id, true, t, out);
+
+  for (std::size_t i = 0; i < groups_.size(); ++i) {
+    Group& g = groups_[i];
+    if (!g.alive_this_frame) continue;
+    // The frame that begins a drag or hold reports only the begin.
+    if ((g.state == GroupState::touch || g.state == GroupState::second_touch) && past_slop(g.members[0]))
+      transition(g, GroupEvent::slop, t, out);
+    else if (g.state == GroupState::two_down && (past_slop(g.members[0]) || past_slop(g.members[1])))
+      transition(g, GroupEvent::slop, t, out);
+    else
+      transition(g, GroupEvent::frame, t, out);
+  }
+  std::erase_if(groups_, [](const Group& g) { return g.members.empty(); });
+}
+
+Recognizer::Group* Recognizer::group_of_part(int part) {
+  for (Group& g : groups_)
+    if (g.part == part && g.state != GroupState::done) return &g;
+  return nullptr;
+}
+
+Recognizer::Group* Recognizer::group_of_contact(std::int32_t id) {
+  for (Group& g : groups_)
+    if (std::find(g.members.begin(), g.members.end(), id) != g.members.end()) return &g;
+  return nullptr;
+}
+
+void Recognizer::land(std::int32_t id, const Contact& c, std::int64_t t, std::vector<Gesture>& out) {
+  const int part = hit_test_ ? hit_test_(c) : 0;
+  Track track{part, t, {}, {}, VelocityTracker(config_.velocity)};
+  track.down = track.now = {c.x_mm, c.y_mm, c.nx, c.ny};
+  track.velocity.add(t, c.x_mm, c.y_mm, c.nx, c.ny);
+  tracks_.insert_or_assign(id, std::move(track));
+
+  if (Group* g = group_of_part(part)) {
+    g->members.push_back(id);
+    g->alive_this_frame = true;
+    transition(*g, GroupEvent::join, t, out);
+    return;
+  }
+
+  Group g;
+  g.part = part;
+  g.bindings = bindings_ ? bindings_(part) : Bindings::all();
+  g.members = {id};
+  g.t_start = t;
+  g.alive_this_frame = true;
+  // TapWindow: a pending tap on this part either pairs with this landing or
+  // is reported now, since nothing else can complete it.
+  auto pending = std::find_if(pending_taps_.begin(), pending_taps_.end(),
+                              [part](const PendingTap& p) { return p.part == part; });
+  if (pending != pending_taps_.end()) {
+    const std::int64_t gap = t - pending->t_up;
+    const double dx = c.x_mm - pending->at.x_mm, dy = c.y_mm - pending->at.y_mm;
+    const double slop = config_.double_tap_slop_mm;
+    if (g.bindings.double_tap && gap >= ms(config_.double_tap_min_ms) && gap <= ms(config_.double_tap_ms) &&
+        dx * dx + dy * dy <= slop * slop) {
+      g.first_tap = *pending;
+    } else if (pending->report) {
+      out.push_back(make_tap(*pending, t));
+    }
+    pending_taps_.erase(pending);
+  }
+  groups_.push_back(std::move(g));
+  transition(groups_.back(), GroupEvent::down, t, out);
+}
+
+void Recognizer::lift(std::int32_t id, bool cancelled, std::int64_t t, std::vector<Gesture>& out) {
+  if (Group* g = group_of_contact(id)) {
+    const bool pair = g->state == GroupState::two_down || g->state == GroupState::hold2;
+    const bool member = g->members[0] == id || (pair && g->members.size() > 1 && g->members[1] == id);
+    if (cancelled)
+      transition(*g, GroupEvent::cancel, t, out);
+    else if (member)
+      transition(*g, GroupEvent::lift, t, out);
+    std::erase(g->members, id);
+  }
+  tracks_.erase(id);
+}
+
+bool Recognizer::past_slop(std::int32_t id) const {
+  const Track& tr = tracks_.at(id);
+  const double dx = tr.now.x_mm - tr.down.x_mm, dy = tr.now.y_mm - tr.down.y_mm;
+  return dx * dx + dy * dy > config_.touch_slop_mm * config_.touch_slop_mm;
+}
+
+Velocity Recognizer::clamp(Velocity v, double max_mm_s) {
+  const double speed = std::hypot(v.x_mm_s, v.y_mm_s);
+  if (speed > max_mm_s && speed > 0) {
+    const double k = max_mm_s / speed;
+    v.x_mm_s *= k;
+    v.y_mm_s *= k;
+    v.nx_s *= k;
+    v.ny_s *= k;
+  }
+  return v;
+}
+
+Velocity Recognizer::release_velocity(std::int32_t id, std::int64_t t) const {
+  return clamp(tracks_.at(id).velocity.at_release(t), config_.max_flick_mm_s);
+}
+
+Gesture Recognizer::make_tap(const PendingTap& tap, std::int64_t t) const {
+  Gesture out;
+  out.type = GestureType::tap;
+  out.t_us = t;
+  out.t_start_us = tap.t_down;
+  out.part = tap.part;
+  out.contacts = {tap.id};
+  out.x_mm = out.x0_mm = tap.at.x_mm;
+  out.y_mm = out.y0_mm = tap.at.y_mm;
+  out.nx = out.nx0 = tap.at.nx;
+  out.ny = out.ny0 = tap.at.ny;
+  return out;
+}
+
+Gesture Recognizer::make_lead(GestureType type, const Group& g, std::int64_t t, const Velocity& v) const {
+  const Track& tr = tracks_.at(g.members[0]);
+  Gesture out;
+  out.type = type;
+  out.t_us = t;
+  out.t_start_us = g.t_start;
+  out.part = g.part;
+  out.contacts = {g.members[0]};
+  out.x_mm = tr.now.x_mm;
+  out.y_mm = tr.now.y_mm;
+  out.nx = tr.now.nx;
+  out.ny = tr.now.ny;
+  out.x0_mm = tr.down.x_mm;
+  out.y0_mm = tr.down.y_mm;
+  out.nx0 = tr.down.nx;
+  out.ny0 = tr.down.ny;
+  out.vx_mm_s = v.x_mm_s;
+  out.vy_mm_s = v.y_mm_s;
+  out.vnx_s = v.nx_s;
+  out.vny_s = v.ny_s;
+  return out;
+}
+
+Gesture Recognizer::make_pair(GestureType type, Group& g, std::int64_t t, bool begin) {
+  const Track& a = tracks_.at(g.members[0]);
+  const Track& b = tracks_.at(g.members[1]);
+  const Point centre{(a.now.x_mm + b.now.x_mm) / 2, (a.now.y_mm + b.now.y_mm) / 2, (a.now.nx + b.now.nx) / 2,
+                     (a.now.ny + b.now.ny) / 2};
+  const double angle = std::atan2(b.now.y_mm - a.now.y_mm, b.now.x_mm - a.now.x_mm);
+  const double distance = std::hypot(b.now.x_mm - a.now.x_mm, b.now.y_mm - a.now.y_mm);
+  if (begin) {
+    g.centre0 = centre;
+    g.angle_prev = angle;
+    g.rotation = 0;
+    g.distance0 = std::max(distance, 1e-6);
+  } else {
+    // Accumulate wrapped steps so a pair turned past half a circle keeps counting.
+    g.rotation += wrap_angle(angle - g.angle_prev);
+    g.angle_prev = angle;
+  }
+  const Velocity va = a.velocity.current(), vb = b.velocity.current();
+  Gesture out;
+  out.type = type;
+  out.t_us = t;
+  out.t_start_us = g.t_start;
+  out.part = g.part;
+  out.contacts = {g.members[0], g.members[1]};
+  out.x_mm = centre.x_mm;
+  out.y_mm = centre.y_mm;
+  out.nx = centre.nx;
+  out.ny = centre.ny;
+  out.x0_mm = g.centre0.x_mm;
+  out.y0_mm = g.centre0.y_mm;
+  out.nx0 = g.centre0.nx;
+  out.ny0 = g.centre0.ny;
+  out.vx_mm_s = (va.x_mm_s + vb.x_mm_s) / 2;
+  out.vy_mm_s = (va.y_mm_s + vb.y_mm_s) / 2;
+  out.vnx_s = (va.nx_s + vb.nx_s) / 2;
+  out.vny_s = (va.ny_s + vb.ny_s) / 2;
+  out.dx_mm = centre.x_mm - g.centre0.x_mm;
+  out.dy_mm = centre.y_mm - g.centre0.y_mm;
+  out.dnx = centre.nx - g.centre0.nx;
+  out.dny = centre.ny - g.centre0.ny;
+  out.rotation_rad = g.rotation;
+  out.scale = distance / g.distance0;
+  return out;
+}
+
+void Recognizer::flush_first_tap(Group& g, std::int64_t t, std::vector<Gesture>& out) {
+  if (g.first_tap && g.first_tap->report) out.push_back(make_tap(*g.first_tap, t));
+  g.first_tap.reset();
+}
+
+// The group state machine: every (state, event) pair is handled here and
+// nowhere else. STATE_MACHINE.md is the same table in prose.
+void Recognizer::transition(Group& g, GroupEvent event, std::int64_t t, std::vector<Gesture>& out) {
+  const Bindings& b = g.bindings;
+  auto to = [&g](GroupState next) { g.state = next; };
+  auto cancel = [&] {
+    Gesture c = make_lead(GestureType::cancel, g, t, {});
+    c.contacts = g.members;
+    out.push_back(std::move(c));
+    to(GroupState::done);
+  };
+
+  switch (g.state) {
+    case GroupState::idle:
+      if (event == GroupEvent::down) to(g.first_tap ? GroupState::second_touch : GroupState::touch);
+      return;
+
+    case GroupState::touch:
+    case GroupState::second_touch:
+      switch (event) {
+        case GroupEvent::join:
+          flush_first_tap(g, t, out);
+          if (b.hold2 && g.members.size() == 2) {
+            g.t_second = t;
+            to(GroupState::two_down);
+          } else {
+            to(GroupState::touch);  // a passenger: the lead decides
+          }
+          return;
+        case GroupEvent::slop:
+          flush_first_tap(g, t, out);
+          if (b.drag) out.push_back(make_lead(GestureType::drag_begin, g, t, tracks_.at(g.members[0]).velocity.current()));
+          to(GroupState::drag);
+          return;
+        case GroupEvent::long_press_timeout:
+          flush_first_tap(g, t, out);
+          out.push_back(make_lead(GestureType::long_press, g, t, {}));
+          to(GroupState::long_pressed);
+          return;
+        case GroupEvent::lift: {
+          const bool tap_like = t - g.t_start <= ms(config_.tap_max_ms);
+          if (g.first_tap && tap_like) {
+            Gesture d = make_tap(*g.first_tap, t);
+            d.type = GestureType::double_tap;
+            d.contacts.push_back(g.members[0]);
+            out.push_back(std::move(d));
+            g.first_tap.reset();
+          } else if (tap_like && (b.tap || b.double_tap)) {
+            const Track& tr = tracks_.at(g.members[0]);
+            const PendingTap tap{g.part, g.members[0], g.t_start, t, tr.down, b.tap};
+            if (b.double_tap)
+              pending_taps_.push_back(tap);  // TapWindow: waiting
+            else
+              out.push_back(make_tap(tap, t));
+          } else {
+            flush_first_tap(g, t, out);
+          }
+          to(GroupState::done);
+          return;
+        }
+        case GroupEvent::cancel:
+          flush_first_tap(g, t, out);  // the first tap was real and complete
+          cancel();
+          return;
+        case GroupEvent::down:
+        case GroupEvent::frame:
+        case GroupEvent::hold2_timeout:
+          return;
+      }
+      return;
+
+    case GroupState::drag:
+      switch (event) {
+        case GroupEvent::frame:
+          if (b.drag) out.push_back(make_lead(GestureType::drag_move, g, t, tracks_.at(g.members[0]).velocity.current()));
+          return;
+        case GroupEvent::lift: {
+          // Sequence at a release: drag_end (with the release velocity,
+          // zero if the finger had stopped), then flick if fast enough.
+          const Velocity v = release_velocity(g.members[0], t);
+          if (b.drag) out.push_back(make_lead(GestureType::drag_end, g, t, v));
+          if (b.flick && std::hypot(v.x_mm_s, v.y_mm_s) >= config_.min_flick_mm_s)
+            out.push_back(make_lead(GestureType::flick, g, t, v));
+          to(GroupState::done);
+          return;
+        }
+        case GroupEvent::cancel:
+          cancel();
+          return;
+        default:
+          return;  // a drag is never reclassified: joins are passengers
+      }
+
+    case GroupState::long_pressed:
+      if (event == GroupEvent::lift) to(GroupState::done);
+      if (event == GroupEvent::cancel) cancel();
+      return;
+
+    case GroupState::two_down:
+      switch (event) {
+        case GroupEvent::hold2_timeout:
+          out.push_back(make_pair(GestureType::hold2_begin, g, t, true));
+          to(GroupState::hold2);
+          return;
+        case GroupEvent::slop:
+          out.push_back(make_pair(GestureType::hold2_begin, g, t, true));
+          to(GroupState::hold2);
+          return;
+        case GroupEvent::lift:
+          to(GroupState::done);  // two fingers briefly down: nothing
+          return;
+        case GroupEvent::cancel:
+          cancel();
+          return;
+        default:
+          return;
+      }
+
+    case GroupState::hold2:
+      switch (event) {
+        case GroupEvent::frame:
+          out.push_back(make_pair(GestureType::hold2_move, g, t, false));
+          return;
+        case GroupEvent::lift:
+          out.push_back(make_pair(GestureType::hold2_end, g, t, false));
+          to(GroupState::done);
+          return;
+        case GroupEvent::cancel: {
+          Gesture c = make_pair(GestureType::cancel, g, t, false);
+          c.contacts = g.members;
+          out.push_back(std::move(c));
+          to(GroupState::done);
+          return;
+        }
+        default:
+          return;
+      }
+
+    case GroupState::done:
+      return;
+  }
+}
+
+std::optional<std::int64_t> Recognizer::next_deadline() const {
+  std::optional<std::int64_t> best;
+  auto consider = [&best](std::int64_t t) {
+    if (!best || t < *best) best = t;
+  };
+  // A pending tap expires once the window has strictly passed (a second
+  // landing exactly at the window's end still pairs, as on Android).
+  for (const PendingTap& p : pending_taps_) consider(p.t_up + ms(config_.double_tap_ms) + 1);
+  for (const Group& g : groups_) {
+    if ((g.state == GroupState::touch || g.state == GroupState::second_touch) && g.bindings.long_press)
+      consider(g.t_start + ms(config_.long_press_ms));
+    if (g.state == GroupState::two_down) consider(g.t_second + ms(config_.hold2_ms));
+  }
+  return best;
+}
+
+void Recognizer::expire(std::int64_t t, std::vector<Gesture>& out) {
+  // Fire due timeouts in the order they fell due, each at its own time, so
+  // the output does not depend on how often tick() is called.
+  for (;;) {
+    const std::optional<std::int64_t> due = next_deadline();
+    if (!due || *due > t) return;
+    const std::int64_t when = *due;
+    auto p = std::find_if(pending_taps_.begin(), pending_taps_.end(),
+                          [&](const PendingTap& q) { return q.t_up + ms(config_.double_tap_ms) + 1 == when; });
+    if (p != pending_taps_.end()) {
+      if (p->report) out.push_back(make_tap(*p, when));
+      pending_taps_.erase(p);
+      continue;
+    }
+    for (Group& g : groups_) {
+      if ((g.state == GroupState::touch || g.state == GroupState::second_touch) && g.bindings.long_press &&
+          g.t_start + ms(config_.long_press_ms) == when) {
+        transition(g, GroupEvent::long_press_timeout, when, out);
+        break;
+      }
+      if (g.state == GroupState::two_down && g.t_second + ms(config_.hold2_ms) == when) {
+        transition(g, GroupEvent::hold2_timeout, when, out);
+        break;
+      }
+    }
+  }
+}
+
+std::optional<GroupState> Recognizer::state_of(int part) const {
+  std::optional<GroupState> found;
+  for (const Group& g : groups_)
+    if (g.part == part && (!found || g.state != GroupState::done)) found = g.state;
+  return found;
+}
+
+bool Recognizer::tap_pending(int part) const {
+  return std::any_of(pending_taps_.begin(), pending_taps_.end(), [part](const PendingTap& p) { return p.part == part; });
+}
+
+}  // namespace fandeck

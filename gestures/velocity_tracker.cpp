@@ -1,0 +1,118 @@
+#include "gestures/velocity_tracker.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace fandeck {
+
+void VelocityTracker::add(std::int64_t t_us, double x_mm, double y_mm, double nx, double ny) {
+  if (!std::isfinite(x_mm) || !std::isfinite(y_mm) || !std::isfinite(nx) || !std::isfinite(ny))
+    return;
+  if (count_ > 0) {
+    const Sample& last = newest(0);
+    if (t_us < last.t_us) return;
+    if (t_us == last.t_us) {  // same instant: keep the latest position
+      ring_[static_cast<std::size_t>((head_ + capacity - 1) % capacity)] = {t_us, x_mm, y_mm, nx, ny};
+      return;
+    }
+  }
+  ring_[static_cast<std::size_t>(head_)] = {t_us, x_mm, y_mm, nx, ny};
+  head_ = (head_ + 1) % capacity;
+  count_ = std::min(count_ + 1, capacity);
+}
+
+double VelocityTracker::interval_us() const {
+  // Median of up to 9 recent intervals: robust to a dropped frame or a burst.
+  std::array<double, 9> d{};
+  int n = 0;
+  for (int i = 0; i + 1 < count_ && n < 9; ++i)
+    d[static_cast<std::size_t>(n++)] = static_cast<double>(newest(i).t_us - newest(i + 1).t_us);
+  if (n == 0) return 0;
+  std::nth_element(d.begin(), d.begin() + n / 2, d.begin() + n);
+  return d[static_cast<std::size_t>(n / 2)];
+}
+
+double VelocityTracker::gap_us(double ms, double frames) const {
+  return std::max(ms * 1000.0, frames * interval_us());
+}
+
+Velocity VelocityTracker::at_release(std::int64_t t_up_us) const {
+  if (count_ == 0) return {};
+  const double up_gap = gap_us(config_.up_gap_ms, config_.up_gap_frames);
+  if (static_cast<double>(t_up_us - newest(0).t_us) > up_gap) return {};
+  return fit(gap_us(config_.stop_gap_ms, config_.stop_gap_frames));
+}
+
+Velocity VelocityTracker::fit(double max_gap_us) const {
+  if (count_ < std::max(2, config_.min_samples)) return {};
+  const double interval = interval_us();
+  const double horizon_us = std::min(std::max(config_.horizon_ms * 1000.0, config_.horizon_frames * interval),
+                                     config_.max_horizon_ms * 1000.0);
+  const Sample& last = newest(0);
+  int n = 1;
+  while (n < count_) {
+    const Sample& s = newest(n);
+    if (static_cast<double>(last.t_us - s.t_us) > horizon_us) break;
+    if (static_cast<double>(newest(n - 1).t_us - s.t_us) > max_gap_us) break;
+    ++n;
+  }
+  if (n < std::max(2, config_.min_samples)) return {};
+
+  // At rest: every sample within rest_radius of the samples' centre.
+  double cx = 0, cy = 0;
+  for (int i = 0; i < n; ++i) {
+    cx += newest(i).x;
+    cy += newest(i).y;
+  }
+  cx /= n;
+  cy /= n;
+  const double r2 = config_.rest_radius_mm * config_.rest_radius_mm;
+  bool at_rest = true;
+  for (int i = 0; i < n && at_rest; ++i) {
+    const double dx = newest(i).x - cx, dy = newest(i).y - cy;
+    at_rest = dx * dx + dy * dy <= r2;
+  }
+  if (at_rest) return {};
+
+  // Unweighted least squares on t = age in seconds (<= 0), newest at t = 0,
+  // so the slope at the newest sample is the linear coefficient.
+  const bool quadratic = config_.degree >= 2 && n >= std::max(3, config_.quadratic_min_samples);
+  double s0 = 0, s1 = 0, s2 = 0, s3 = 0, s4 = 0;
+  std::array<double, 4> b0{}, b1{}, b2{};  // sum y, sum t*y, sum t^2*y per series
+  for (int i = 0; i < n; ++i) {
+    const Sample& s = newest(i);
+    const double t = static_cast<double>(s.t_us - last.t_us) * 1e-6;
+    const double t2 = t * t;
+    s0 += 1;
+    s1 += t;
+    s2 += t2;
+    s3 += t2 * t;
+    s4 += t2 * t2;
+    // Positions relative to the newest sample keep the sums small.
+    const std::array<double, 4> y{s.x - last.x, s.y - last.y, s.nx - last.nx, s.ny - last.ny};
+    for (std::size_t k = 0; k < 4; ++k) {
+      b0[k] += y[k];
+      b1[k] += t * y[k];
+      b2[k] += t2 * y[k];
+    }
+  }
+  std::array<double, 4> slope{};
+  if (quadratic) {
+    // Normal equations [s0 s1 s2; s1 s2 s3; s2 s3 s4] c = b, slope = c1 (Cramer).
+    const double det = s0 * (s2 * s4 - s3 * s3) - s1 * (s1 * s4 - s3 * s2) + s2 * (s1 * s3 - s2 * s2);
+    if (!(std::fabs(det) > 1e-300)) return {};
+    for (std::size_t k = 0; k < 4; ++k) {
+      const double det1 = s0 * (b1[k] * s4 - s3 * b2[k]) - b0[k] * (s1 * s4 - s3 * s2) + s2 * (s1 * b2[k] - b1[k] * s2);
+      slope[k] = det1 / det;
+    }
+  } else {
+    const double det = s0 * s2 - s1 * s1;
+    if (!(std::fabs(det) > 1e-300)) return {};
+    for (std::size_t k = 0; k < 4; ++k) slope[k] = (s0 * b1[k] - s1 * b0[k]) / det;
+  }
+  for (double v : slope)
+    if (!std::isfinite(v)) return {};
+  return {slope[0], slope[1], slope[2], slope[3], n};
+}
+
+}  // namespace fandeck
