@@ -273,7 +273,7 @@ Gesture Recognizer::make_pair(GestureType type, Group& g, std::int64_t t, bool b
     g.rotation += wrap_angle(angle - g.angle_prev);
     g.angle_prev = angle;
   }
-  const Velocity va = a.velocity.current(), vb = b.velocity.current();
+  const Velocity va = a.velocity.current(t), vb = b.velocity.current(t);
   Gesture out;
   out.type = type;
   out.t_us = t;
@@ -337,7 +337,7 @@ void Recognizer::transition(Group& g, GroupEvent event, std::int64_t t, std::vec
           return;
         case GroupEvent::slop:
           flush_first_tap(g, t, out);
-          if (b.drag) out.push_back(make_lead(GestureType::drag_begin, g, t, tracks_.at(g.members[0]).velocity.current()));
+          if (b.drag) out.push_back(make_lead(GestureType::drag_begin, g, t, tracks_.at(g.members[0]).velocity.current(t)));
           to(GroupState::drag);
           return;
         case GroupEvent::long_press_timeout:
@@ -380,7 +380,7 @@ void Recognizer::transition(Group& g, GroupEvent event, std::int64_t t, std::vec
     case GroupState::drag:
       switch (event) {
         case GroupEvent::frame:
-          if (b.drag) out.push_back(make_lead(GestureType::drag_move, g, t, tracks_.at(g.members[0]).velocity.current()));
+          if (b.drag) out.push_back(make_lead(GestureType::drag_move, g, t, tracks_.at(g.members[0]).velocity.current(t)));
           return;
         case GroupEvent::lift: {
           // Sequence at a release: drag_end (with the release velocity,

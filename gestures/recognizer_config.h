@@ -27,18 +27,28 @@ struct VelocityConfig {
   double stop_gap_ms = 40;
   double stop_gap_frames = 2.5;
   // Longer gap allowed before the release itself: some controllers delay
-  // the UP (Chromium's kAssumePointerUpStoppedTimeMs = 80).
+  // the UP (Chromium's kAssumePointerUpStoppedTimeMs = 80). At slow panels
+  // 5 frames: the last move can precede the lift by a (jittered, long)
+  // frame and the up follow the delay by another.
   double up_gap_ms = 80;
-  double up_gap_frames = 3;
-  // Samples that all lie within this radius of their centre are a finger
-  // at rest: velocity zero. 1.5 mm is 5 sigma of 0.3 mm panel noise and
-  // 15 mm/s over a 100 ms horizon, far below a flick.
+  double up_gap_frames = 5;
+  // The finger is at rest, velocity zero, when the samples of the last
+  // rest window all lie within rest_radius of their centre. 1.5 mm is 5
+  // sigma of 0.3 mm panel noise; over 50 ms it reads motion slower than
+  // ~60 mm/s as rest, far below a flick. Three frames at slow panels.
   double rest_radius_mm = 1.5;
-  // 2: quadratic least squares (Android's and Flutter's default, follows a
-  // finger that accelerates into the release); 1: linear (half the noise,
-  // lags an accelerating finger). Quadratic needs `quadratic_min_samples`,
-  // otherwise the fit drops to linear.
-  int degree = 2;
+  double rest_window_ms = 50;
+  double rest_window_frames = 3;
+  // The polynomial fitted to the samples. quadratic is Android's and
+  // Flutter's default: it follows a finger accelerating into the release
+  // but its slope has 4x the noise of a linear fit (48 vs 12 sigma^2/N over
+  // the horizon squared), which at 0.3 mm noise breaks 3 degrees of
+  // direction. adaptive fits both and keeps the quadratic only when its
+  // curvature is significant (F statistic of the extra term above
+  // quadratic_f_min, i.e. the finger really accelerates), else the linear.
+  enum class Fit : std::uint8_t { linear, quadratic, adaptive };
+  Fit fit = Fit::adaptive;
+  double quadratic_f_min = 30;
   int quadratic_min_samples = 6;
   int min_samples = 3;  // Flutter's _minSampleSize
 };

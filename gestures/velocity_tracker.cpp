@@ -11,6 +11,7 @@ void VelocityTracker::add(std::int64_t t_us, double x_mm, double y_mm, double nx
   if (count_ > 0) {
     const Sample& last = newest(0);
     if (t_us < last.t_us) return;
+    if (x_mm == last.x && y_mm == last.y && nx == last.nx && ny == last.ny) return;
     if (t_us == last.t_us) {  // same instant: keep the latest position
       ring_[static_cast<std::size_t>((head_ + capacity - 1) % capacity)] = {t_us, x_mm, y_mm, nx, ny};
       return;
@@ -36,6 +37,13 @@ double VelocityTracker::gap_us(double ms, double frames) const {
   return std::max(ms * 1000.0, frames * interval_us());
 }
 
+Velocity VelocityTracker::current(std::int64_t t_us) const {
+  if (count_ == 0) return {};
+  const double stop_gap = gap_us(config_.stop_gap_ms, config_.stop_gap_frames);
+  if (static_cast<double>(t_us - newest(0).t_us) > stop_gap) return {};
+  return fit(stop_gap);
+}
+
 Velocity VelocityTracker::at_release(std::int64_t t_up_us) const {
   if (count_ == 0) return {};
   const double up_gap = gap_us(config_.up_gap_ms, config_.up_gap_frames);
@@ -58,27 +66,31 @@ Velocity VelocityTracker::fit(double max_gap_us) const {
   }
   if (n < std::max(2, config_.min_samples)) return {};
 
-  // At rest: every sample within rest_radius of the samples' centre.
+  // At rest: the samples of the last rest window (at least two) all within
+  // rest_radius of their centre.
+  const double rest_us = std::max(config_.rest_window_ms * 1000.0, config_.rest_window_frames * interval);
+  int m = 2;
+  while (m < n && static_cast<double>(last.t_us - newest(m).t_us) <= rest_us) ++m;
   double cx = 0, cy = 0;
-  for (int i = 0; i < n; ++i) {
+  for (int i = 0; i < m; ++i) {
     cx += newest(i).x;
     cy += newest(i).y;
   }
-  cx /= n;
-  cy /= n;
+  cx /= m;
+  cy /= m;
   const double r2 = config_.rest_radius_mm * config_.rest_radius_mm;
   bool at_rest = true;
-  for (int i = 0; i < n && at_rest; ++i) {
+  for (int i = 0; i < m && at_rest; ++i) {
     const double dx = newest(i).x - cx, dy = newest(i).y - cy;
     at_rest = dx * dx + dy * dy <= r2;
   }
   if (at_rest) return {};
 
   // Unweighted least squares on t = age in seconds (<= 0), newest at t = 0,
-  // so the slope at the newest sample is the linear coefficient.
-  const bool quadratic = config_.degree >= 2 && n >= std::max(3, config_.quadratic_min_samples);
+  // so the slope at the newest sample is the linear coefficient. Positions
+  // are taken relative to the newest sample to keep the sums small.
   double s0 = 0, s1 = 0, s2 = 0, s3 = 0, s4 = 0;
-  std::array<double, 4> b0{}, b1{}, b2{};  // sum y, sum t*y, sum t^2*y per series
+  std::array<double, 4> b0{}, b1{}, b2{}, yy{};  // per series: sum y, t*y, t^2*y, y^2
   for (int i = 0; i < n; ++i) {
     const Sample& s = newest(i);
     const double t = static_cast<double>(s.t_us - last.t_us) * 1e-6;
@@ -88,27 +100,44 @@ Velocity VelocityTracker::fit(double max_gap_us) const {
     s2 += t2;
     s3 += t2 * t;
     s4 += t2 * t2;
-    // Positions relative to the newest sample keep the sums small.
     const std::array<double, 4> y{s.x - last.x, s.y - last.y, s.nx - last.nx, s.ny - last.ny};
     for (std::size_t k = 0; k < 4; ++k) {
       b0[k] += y[k];
       b1[k] += t * y[k];
       b2[k] += t2 * y[k];
+      yy[k] += y[k] * y[k];
     }
   }
+  const double det1 = s0 * s2 - s1 * s1;
+  if (!(std::fabs(det1) > 1e-300)) return {};
   std::array<double, 4> slope{};
-  if (quadratic) {
-    // Normal equations [s0 s1 s2; s1 s2 s3; s2 s3 s4] c = b, slope = c1 (Cramer).
+  double rss1 = 0;  // residual sum of squares of the linear fit, mm^2 (x and y)
+  for (std::size_t k = 0; k < 4; ++k) {
+    const double c0 = (s2 * b0[k] - s1 * b1[k]) / det1;
+    slope[k] = (s0 * b1[k] - s1 * b0[k]) / det1;
+    if (k < 2) rss1 += yy[k] - c0 * b0[k] - slope[k] * b1[k];
+  }
+
+  using Fit = VelocityConfig::Fit;
+  if (config_.fit != Fit::linear && n >= std::max(4, config_.quadratic_min_samples)) {
+    // Normal equations [s0 s1 s2; s1 s2 s3; s2 s3 s4] c = b, by Cramer's rule.
     const double det = s0 * (s2 * s4 - s3 * s3) - s1 * (s1 * s4 - s3 * s2) + s2 * (s1 * s3 - s2 * s2);
-    if (!(std::fabs(det) > 1e-300)) return {};
-    for (std::size_t k = 0; k < 4; ++k) {
-      const double det1 = s0 * (b1[k] * s4 - s3 * b2[k]) - b0[k] * (s1 * s4 - s3 * s2) + s2 * (s1 * b2[k] - b1[k] * s2);
-      slope[k] = det1 / det;
+    if (std::fabs(det) > 1e-300) {
+      std::array<double, 4> quad{};
+      double rss2 = 0;
+      for (std::size_t k = 0; k < 4; ++k) {
+        const double c0 = (b0[k] * (s2 * s4 - s3 * s3) - s1 * (b1[k] * s4 - s3 * b2[k]) + s2 * (b1[k] * s3 - s2 * b2[k])) / det;
+        const double c1 = (s0 * (b1[k] * s4 - s3 * b2[k]) - b0[k] * (s1 * s4 - s3 * s2) + s2 * (s1 * b2[k] - b1[k] * s2)) / det;
+        const double c2 = (s0 * (s2 * b2[k] - b1[k] * s3) - s1 * (s1 * b2[k] - b1[k] * s2) + b0[k] * (s1 * s3 - s2 * s2)) / det;
+        quad[k] = c1;
+        if (k < 2) rss2 += yy[k] - c0 * b0[k] - c1 * b1[k] - c2 * b2[k];
+      }
+      // F statistic of the two extra terms (x and y curvature) against the
+      // quadratic's residual noise, 2(n - 3) degrees of freedom.
+      rss2 = std::max(rss2, 1e-12);
+      const double f = ((rss1 - rss2) / 2) / (rss2 / (2.0 * (n - 3)));
+      if (config_.fit == Fit::quadratic || f > config_.quadratic_f_min) slope = quad;
     }
-  } else {
-    const double det = s0 * s2 - s1 * s1;
-    if (!(std::fabs(det) > 1e-300)) return {};
-    for (std::size_t k = 0; k < 4; ++k) slope[k] = (s0 * b1[k] - s1 * b0[k]) / det;
   }
   for (double v : slope)
     if (!std::isfinite(v)) return {};

@@ -26,12 +26,16 @@ class VelocityTracker {
   explicit VelocityTracker(const VelocityConfig& config = {}) : config_(config) {}
 
   // A sample from a frame. A timestamp equal to the newest replaces it (two
-  // frames in one instant); an older one is ignored.
+  // frames in one instant); an older one is ignored; a position identical
+  // to the newest is no sample at all: the decoder lists every contact in
+  // every frame, but the device did not report this one moving (it rests,
+  // or its release is being delayed), like evdev sending no event.
   void add(std::int64_t t_us, double x_mm, double y_mm, double nx, double ny);
   void clear() { count_ = 0; }
 
-  // The velocity while the contact is down, as of the newest sample.
-  Velocity current() const { return fit(gap_us(config_.stop_gap_ms, config_.stop_gap_frames)); }
+  // The velocity while the contact is down, at t_us: zero once no motion
+  // has been reported for the stop gap.
+  Velocity current(std::int64_t t_us) const;
   // The velocity at a release at t_up_us: zero when the last sample is
   // older than the (longer) release gap.
   Velocity at_release(std::int64_t t_up_us) const;
