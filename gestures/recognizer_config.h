@@ -39,6 +39,11 @@ struct VelocityConfig {
   double rest_radius_mm = 1.5;
   double rest_window_ms = 50;
   double rest_window_frames = 3;
+  // The report interval that scales the horizon and gaps is the median of
+  // the contact's own recent sample intervals, capped here: the slowest
+  // panels report at 38 Hz (26 ms), so a longer interval is a finger that
+  // reported no motion, not the panel's rate.
+  double max_interval_ms = 30;
   // The polynomial fitted to the samples. quadratic is Android's and
   // Flutter's default: it follows a finger accelerating into the release
   // but its slope has 4x the noise of a linear fit (48 vs 12 sigma^2/N over

@@ -30,7 +30,7 @@ double VelocityTracker::interval_us() const {
     d[static_cast<std::size_t>(n++)] = static_cast<double>(newest(i).t_us - newest(i + 1).t_us);
   if (n == 0) return 0;
   std::nth_element(d.begin(), d.begin() + n / 2, d.begin() + n);
-  return d[static_cast<std::size_t>(n / 2)];
+  return std::min(d[static_cast<std::size_t>(n / 2)], config_.max_interval_ms * 1000.0);
 }
 
 double VelocityTracker::gap_us(double ms, double frames) const {
@@ -90,7 +90,7 @@ Velocity VelocityTracker::fit(double max_gap_us) const {
   // so the slope at the newest sample is the linear coefficient. Positions
   // are taken relative to the newest sample to keep the sums small.
   double s0 = 0, s1 = 0, s2 = 0, s3 = 0, s4 = 0;
-  std::array<double, 4> b0{}, b1{}, b2{}, yy{};  // per series: sum y, t*y, t^2*y, y^2
+  std::array<double, 4> b0{}, b1{}, b2{};  // per series: sum y, t*y, t^2*y
   for (int i = 0; i < n; ++i) {
     const Sample& s = newest(i);
     const double t = static_cast<double>(s.t_us - last.t_us) * 1e-6;
@@ -105,36 +105,49 @@ Velocity VelocityTracker::fit(double max_gap_us) const {
       b0[k] += y[k];
       b1[k] += t * y[k];
       b2[k] += t2 * y[k];
-      yy[k] += y[k] * y[k];
     }
   }
   const double det1 = s0 * s2 - s1 * s1;
   if (!(std::fabs(det1) > 1e-300)) return {};
-  std::array<double, 4> slope{};
-  double rss1 = 0;  // residual sum of squares of the linear fit, mm^2 (x and y)
+  std::array<double, 4> slope{}, offset{};
   for (std::size_t k = 0; k < 4; ++k) {
-    const double c0 = (s2 * b0[k] - s1 * b1[k]) / det1;
+    offset[k] = (s2 * b0[k] - s1 * b1[k]) / det1;
     slope[k] = (s0 * b1[k] - s1 * b0[k]) / det1;
-    if (k < 2) rss1 += yy[k] - c0 * b0[k] - slope[k] * b1[k];
   }
+  // Residual sums of squares in mm^2 (x and y), summed from the residuals
+  // themselves: the closed form y'y - c'X'y cancels badly.
+  auto rss = [&](const std::array<double, 4>& c0, const std::array<double, 4>& c1, const std::array<double, 4>& c2) {
+    double sum = 0;
+    for (int i = 0; i < n; ++i) {
+      const Sample& s = newest(i);
+      const double t = static_cast<double>(s.t_us - last.t_us) * 1e-6;
+      const double rx = s.x - last.x - (c0[0] + t * (c1[0] + t * c2[0]));
+      const double ry = s.y - last.y - (c0[1] + t * (c1[1] + t * c2[1]));
+      sum += rx * rx + ry * ry;
+    }
+    return sum;
+  };
 
   using Fit = VelocityConfig::Fit;
   if (config_.fit != Fit::linear && n >= std::max(4, config_.quadratic_min_samples)) {
     // Normal equations [s0 s1 s2; s1 s2 s3; s2 s3 s4] c = b, by Cramer's rule.
     const double det = s0 * (s2 * s4 - s3 * s3) - s1 * (s1 * s4 - s3 * s2) + s2 * (s1 * s3 - s2 * s2);
     if (std::fabs(det) > 1e-300) {
-      std::array<double, 4> quad{};
-      double rss2 = 0;
+      std::array<double, 4> q0{}, quad{}, q2{};
       for (std::size_t k = 0; k < 4; ++k) {
         const double c0 = (b0[k] * (s2 * s4 - s3 * s3) - s1 * (b1[k] * s4 - s3 * b2[k]) + s2 * (b1[k] * s3 - s2 * b2[k])) / det;
         const double c1 = (s0 * (b1[k] * s4 - s3 * b2[k]) - b0[k] * (s1 * s4 - s3 * s2) + s2 * (s1 * b2[k] - b1[k] * s2)) / det;
         const double c2 = (s0 * (s2 * b2[k] - b1[k] * s3) - s1 * (s1 * b2[k] - b1[k] * s2) + b0[k] * (s1 * s3 - s2 * s2)) / det;
+        q0[k] = c0;
         quad[k] = c1;
-        if (k < 2) rss2 += yy[k] - c0 * b0[k] - c1 * b1[k] - c2 * b2[k];
+        q2[k] = c2;
       }
       // F statistic of the two extra terms (x and y curvature) against the
-      // quadratic's residual noise, 2(n - 3) degrees of freedom.
-      rss2 = std::max(rss2, 1e-12);
+      // quadratic's residual noise, 2(n - 3) degrees of freedom. The noise
+      // floor (0.01 mm per sample, below any panel's resolution) keeps exact
+      // synthetic lines from reading as curves through rounding.
+      const double rss1 = rss(offset, slope, {});
+      const double rss2 = std::max(rss(q0, quad, q2), n * 1e-4);
       const double f = ((rss1 - rss2) / 2) / (rss2 / (2.0 * (n - 3)));
       if (config_.fit == Fit::quadratic || f > config_.quadratic_f_min) slope = quad;
     }

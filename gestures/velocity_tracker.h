@@ -40,7 +40,8 @@ class VelocityTracker {
   // older than the (longer) release gap.
   Velocity at_release(std::int64_t t_up_us) const;
 
-  // Median of the recent sample intervals, microseconds (0 if unknown).
+  // Median of the recent sample intervals, microseconds (0 if unknown),
+  // at most VelocityConfig::max_interval_ms.
   double interval_us() const;
 
  private:
