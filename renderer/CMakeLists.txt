@@ -1,4 +1,20 @@
-# Draws a FanSnapshot with SDL2 (window, full screen, offscreen PNG).
-add_library(fandeck_renderer INTERFACE)
-target_include_directories(fandeck_renderer INTERFACE ${PROJECT_SOURCE_DIR})
-target_link_libraries(fandeck_renderer INTERFACE fandeck_physics)
+# Draws a FanSnapshot: blades, labels, cover and debug overlay, rasterised on
+# the CPU into an SDL surface (deterministic, no GPU or display needed), then
+# saved as PNG or shown in a window / full screen through an SDL texture.
+find_package(SDL2 REQUIRED)
+find_package(SDL2_ttf REQUIRED)
+find_package(SDL2_image REQUIRED)
+
+add_library(fandeck_renderer STATIC
+  blade_shape.cpp
+  canvas.cpp
+  fan_painter.cpp
+  font_path.cpp
+  overlay_painter.cpp
+  renderer.cpp
+  text.cpp
+)
+target_include_directories(fandeck_renderer PUBLIC ${PROJECT_SOURCE_DIR})
+# fandeck_physics only for physics/fan_snapshot.h (header-only contract).
+target_link_libraries(fandeck_renderer PUBLIC
+  fandeck_physics SDL2::SDL2 SDL2_ttf::SDL2_ttf SDL2_image::SDL2_image)

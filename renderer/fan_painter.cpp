@@ -1,0 +1,185 @@
+#include "renderer/fan_painter.h"
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+#include "renderer/blade_shape.h"
+
+namespace fandeck {
+
+namespace {
+
+constexpr Rgb kBlack{0, 0, 0};
+constexpr int kMaxDepth = 8;  // sub-blade nesting drawn; deeper is bad input
+
+Rgb to_rgb(const std::array<std::uint8_t, 3>& c) { return {c[0], c[1], c[2]}; }
+
+float smoothstep(float e0, float e1, float x) {
+  const float t = std::clamp((x - e0) / (e1 - e0), 0.0f, 1.0f);
+  return t * t * (3 - 2 * t);
+}
+
+double luminance(Rgb c) {
+  auto lin = [](std::uint8_t v) {
+    const double s = v / 255.0;
+    return s <= 0.04045 ? s / 12.92 : std::pow((s + 0.055) / 1.055, 2.4);
+  };
+  return 0.2126 * lin(c.r) + 0.7152 * lin(c.g) + 0.0722 * lin(c.b);
+}
+
+void paint_shadow(Canvas& canvas, const BladeShape& shape, const Style& style) {
+  if (style.shadow_alpha <= 0) return;
+  const BladeShape s = shape.moved(style.shadow_offset);
+  const float blur = std::max(style.shadow_blur_px, 0.5f);
+  const PixelBox box = s.bounds(blur, canvas.width(), canvas.height());
+  for (int y = box.y0; y <= box.y1; ++y) {
+    const Span sp = s.span(y, blur, canvas.width());
+    for (int x = sp.x0; x <= sp.x1; ++x) {
+      const float d = s.distance({x + 0.5f, y + 0.5f});
+      if (d >= blur) continue;
+      canvas.blend(x, y, kBlack, style.shadow_alpha * (1 - smoothstep(-blur, blur, d)));
+    }
+  }
+}
+
+struct Rim {
+  float inset;
+  Rgb colour;
+  float alpha;
+};
+
+void paint_body(Canvas& canvas, const BladeShape& s, Rgb fill, const Style& style, const Rim* rim) {
+  const Rgb edge = mix(fill, kBlack, std::clamp(style.outline_alpha, 0.0f, 1.0f));
+  const float band = std::max(style.outline_px, 0.0f);
+  const PixelBox box = s.bounds(1, canvas.width(), canvas.height());
+  for (int y = box.y0; y <= box.y1; ++y) {
+    const Span sp = s.span(y, 1, canvas.width());
+    for (int x = sp.x0; x <= sp.x1; ++x) {
+      const float d = s.distance({x + 0.5f, y + 0.5f});
+      if (d >= 0.5f) continue;
+      Rgb c = fill;
+      if (rim) {
+        const float t = std::clamp(1.0f - std::abs(d + rim->inset), 0.0f, 1.0f);
+        if (t > 0) c = mix(c, rim->colour, t * rim->alpha);
+      }
+      const float m = band > 0 ? std::clamp(d + band + 0.5f, 0.0f, 1.0f) : 0.0f;
+      if (m > 0) c = mix(c, edge, m);
+      canvas.blend(x, y, c, std::clamp(0.5f - d, 0.0f, 1.0f));
+    }
+  }
+}
+
+// The label along the blade's axis, ending near the tip, centred across the
+// blade, turned half a turn when the blade points left so it never reads
+// upside down, shortened with an ellipsis where the taper gets too narrow.
+void paint_label(Canvas& canvas, TextCache& text, const Style& style, const BladeShape& s,
+                 const std::string& label, Rgb fill, bool title) {
+  if (label.empty() || !text.available()) return;
+  const float w = s.tip_width();
+  const float want = w * (title ? style.title_size_ratio : style.label_size_ratio);
+  if (want < style.label_min_px * 0.75f) return;  // too thin to carry text
+  const int px = static_cast<int>(std::lround(std::clamp(want, style.label_min_px, style.label_max_px)));
+
+  const float len = s.length();
+  const float u_end = len - std::max(s.radius(), 0.22f * w);
+  // Nearest the pivot the text may reach: where the blade is 1.25 em wide,
+  // and clear of the rivet.
+  float u_min = s.radius() * 1.6f;
+  const float need = 1.25f * px;
+  if (s.width_at(len) < need) return;
+  for (float u = u_min; u < u_end; u += 2.0f) {
+    if (s.width_at(u) >= need) { u_min = u; break; }
+  }
+  const float room = u_end - u_min;
+  if (room < px) return;
+  const TextMask* m = text.get(label, px, title, static_cast<int>(room));
+  if (!m) return;
+
+  const float u_centre = title ? (u_min + u_end) / 2 : u_end - m->w / 2.0f;
+  const glm::vec2 centre = s.pivot() + s.axis() * u_centre;
+  const bool flipped = s.axis().x < -1e-4f;
+  const glm::vec2 dir = flipped ? -s.axis() : s.axis();
+  const glm::vec2 down{-dir.y, dir.x};
+  // Centre the capitals' middle (about 0.36 em above the baseline) on the axis.
+  const glm::vec2 origin = centre - dir * (m->w / 2.0f) - down * (m->ascent - 0.36f * px);
+  draw_text(canvas, *m, origin, dir, label_colour(style, fill), [&s](glm::vec2 p) {
+    return std::clamp(-s.distance(p) - 1.0f, 0.0f, 1.0f);  // never spills past the edge
+  });
+}
+
+struct Rivet {
+  glm::vec2 at;
+  float radius;
+};
+
+void note_rivet(std::vector<Rivet>& rivets, const BladeShape& s) {
+  const float r = std::clamp(s.radius() * 0.55f, 3.0f, 14.0f);
+  for (auto& k : rivets)
+    if (std::abs(k.at.x - s.pivot().x) < 0.5f && std::abs(k.at.y - s.pivot().y) < 0.5f) {
+      k.radius = std::max(k.radius, r);
+      return;
+    }
+  rivets.push_back({s.pivot(), r});
+}
+
+void paint_rivet(Canvas& canvas, const Style& style, const Rivet& k) {
+  const int w = canvas.width(), h = canvas.height();
+  const glm::vec2 c = k.at;
+  auto circle = [](glm::vec2 o, float r) {
+    return [o, r](float x, float y) { return std::hypot(x - o.x, y - o.y) - r; };
+  };
+  fill_sdf(canvas, box_around(c + glm::vec2{1, 1.5f}, k.radius + 3, w, h),
+           circle(c + glm::vec2{1, 1.5f}, k.radius + 1), kBlack, 0.35f);
+  fill_sdf(canvas, box_around(c, k.radius + 1, w, h), circle(c, k.radius), mix(style.rivet, kBlack, 0.45f), 1);
+  fill_sdf(canvas, box_around(c, k.radius, w, h), circle(c, k.radius - 1.2f), style.rivet, 1);
+  const glm::vec2 hl = c - glm::vec2{k.radius, k.radius} * 0.3f;
+  fill_sdf(canvas, box_around(hl, k.radius * 0.4f + 1, w, h), circle(hl, k.radius * 0.35f),
+           Rgb{255, 255, 255}, 0.55f);
+}
+
+void paint_blade(Canvas& canvas, TextCache& text, const Style& style, const BladeSnapshot& b,
+                 std::vector<Rivet>& rivets, int depth) {
+  if (depth > kMaxDepth) return;
+  for (const auto& child : b.children) paint_blade(canvas, text, style, child, rivets, depth + 1);
+  const auto shape = BladeShape::from(b, style.pivot_width_ratio);
+  if (!shape) return;
+  const Rgb fill = to_rgb(b.rgb);
+  paint_shadow(canvas, *shape, style);
+  paint_body(canvas, *shape, fill, style, nullptr);
+  paint_label(canvas, text, style, *shape, b.label, fill, false);
+  if (b.attached && depth == 0) note_rivet(rivets, *shape);
+}
+
+}  // namespace
+
+Rgb label_colour(const Style& style, Rgb fill) {
+  const double lf = luminance(fill);
+  auto contrast = [lf](Rgb c) {
+    const double lc = luminance(c);
+    return (std::max(lf, lc) + 0.05) / (std::min(lf, lc) + 0.05);
+  };
+  return contrast(style.text_dark) >= contrast(style.text_light) ? style.text_dark : style.text_light;
+}
+
+Rgb cover_fill(const Style& style, Rgb rgb) {
+  return mix(kBlack, rgb, std::clamp(style.cover_shade, 0.0f, 1.0f));
+}
+
+void paint_fan(Canvas& canvas, TextCache& text, const Style& style, const FanSnapshot& fan) {
+  canvas.paint_background(style);
+  std::vector<Rivet> rivets;
+  for (const auto& b : fan.blades) paint_blade(canvas, text, style, b, rivets, 0);
+
+  if (const auto cover = BladeShape::from(fan.cover, style.pivot_width_ratio)) {
+    const Rgb fill = cover_fill(style, to_rgb(fan.cover.rgb));
+    const Rim rim{style.cover_rim_inset_px, style.cover_rim, style.cover_rim_alpha};
+    paint_shadow(canvas, *cover, style);
+    paint_body(canvas, *cover, fill, style, &rim);
+    paint_label(canvas, text, style, *cover, fan.cover.label, fill, true);
+    if (fan.cover.attached) note_rivet(rivets, *cover);
+  }
+  for (const auto& k : rivets) paint_rivet(canvas, style, k);
+}
+
+}  // namespace fandeck

@@ -1,0 +1,186 @@
+#include "renderer/renderer.h"
+
+#include <SDL.h>
+#include <SDL_image.h>
+
+#include "renderer/canvas.h"
+#include "renderer/fan_painter.h"
+#include "renderer/font_path.h"
+#include "renderer/overlay_painter.h"
+#include "renderer/text.h"
+
+namespace fandeck {
+
+namespace {
+
+void set_error(std::string* error, std::string what) {
+  if (error) *error = std::move(what);
+}
+
+std::string sdl_error(const char* what) { return std::string(what) + ": " + SDL_GetError(); }
+
+}  // namespace
+
+Renderer::Renderer(const RendererOptions& options) : options_(options) {}
+
+std::unique_ptr<Renderer> Renderer::create(const RendererOptions& options, std::string* error) {
+  std::unique_ptr<Renderer> r(new Renderer(options));
+  FontFiles fonts = find_fonts(options.font_path);
+  if (!options.font_path.empty() && fonts.regular.empty()) {
+    set_error(error, "font " + options.font_path + ": cannot be read");
+    return nullptr;
+  }
+  r->text_ = std::make_unique<TextCache>(std::move(fonts));
+
+  if (options.target == Target::offscreen) {
+    r->canvas_ = Canvas::create(options.width, options.height);
+    if (!r->canvas_) {
+      set_error(error, "offscreen canvas " + std::to_string(options.width) + "x" +
+                           std::to_string(options.height) + ": unusable size or out of memory");
+      return nullptr;
+    }
+    return r;
+  }
+  if (!r->open_window(error)) return nullptr;
+  return r;
+}
+
+bool Renderer::open_window(std::string* error) {
+  if (SDL_InitSubSystem(SDL_INIT_VIDEO) != 0) {
+    set_error(error, sdl_error("SDL video"));
+    return false;
+  }
+  video_ = true;
+  const bool full = options_.target == Target::fullscreen;
+  int w = options_.width, h = options_.height;
+  Uint32 flags = SDL_WINDOW_ALLOW_HIGHDPI;
+  int x = SDL_WINDOWPOS_CENTERED, y = SDL_WINDOWPOS_CENTERED;
+  if (full) {
+    flags |= SDL_WINDOW_FULLSCREEN_DESKTOP;
+    x = y = static_cast<int>(SDL_WINDOWPOS_CENTERED_DISPLAY(options_.display));
+    SDL_DisplayMode mode;
+    if (SDL_GetDesktopDisplayMode(options_.display, &mode) == 0) w = mode.w, h = mode.h;
+  } else {
+    flags |= SDL_WINDOW_RESIZABLE;
+  }
+  if (w <= 0 || h <= 0) {
+    set_error(error, "window size " + std::to_string(w) + "x" + std::to_string(h) + ": unusable");
+    return false;
+  }
+  window_ = SDL_CreateWindow(options_.title.c_str(), x, y, w, h, flags);
+  if (!window_) {
+    set_error(error, sdl_error("SDL window"));
+    return false;
+  }
+  const Uint32 vsync = options_.vsync ? SDL_RENDERER_PRESENTVSYNC : 0;
+  if (!options_.software) sdl_renderer_ = SDL_CreateRenderer(window_, -1, SDL_RENDERER_ACCELERATED | vsync);
+  if (!sdl_renderer_) sdl_renderer_ = SDL_CreateRenderer(window_, -1, SDL_RENDERER_SOFTWARE | vsync);
+  if (!sdl_renderer_) {
+    set_error(error, sdl_error("SDL renderer"));
+    return false;
+  }
+  if (full && options_.hide_cursor) SDL_ShowCursor(SDL_DISABLE);
+  if (!update_output_size() && !canvas_) {
+    set_error(error, sdl_error("window canvas"));
+    return false;
+  }
+  return true;
+}
+
+Renderer::~Renderer() {
+  if (texture_) SDL_DestroyTexture(texture_);
+  if (sdl_renderer_) SDL_DestroyRenderer(sdl_renderer_);
+  if (window_) SDL_DestroyWindow(window_);
+  canvas_.reset();
+  text_.reset();
+  if (video_) SDL_QuitSubSystem(SDL_INIT_VIDEO);
+}
+
+bool Renderer::make_texture() {
+  if (texture_) SDL_DestroyTexture(texture_);
+  texture_ = SDL_CreateTexture(sdl_renderer_, SDL_PIXELFORMAT_ARGB8888, SDL_TEXTUREACCESS_STREAMING,
+                               canvas_->width(), canvas_->height());
+  return texture_ != nullptr;
+}
+
+bool Renderer::update_output_size() {
+  if (!sdl_renderer_) return false;
+  int w = 0, h = 0;
+  if (SDL_GetRendererOutputSize(sdl_renderer_, &w, &h) != 0 || w <= 0 || h <= 0) return false;
+  if (canvas_ && canvas_->width() == w && canvas_->height() == h) return false;
+  auto next = Canvas::create(w, h);
+  if (!next) return false;  // keep drawing at the old size rather than not at all
+  canvas_ = std::move(next);
+  make_texture();
+  return true;
+}
+
+bool Renderer::resize(int width, int height) {
+  if (width <= 0 || height <= 0) return false;
+  if (options_.target == Target::offscreen) {
+    auto next = Canvas::create(width, height);
+    if (!next) return false;
+    canvas_ = std::move(next);
+    options_.width = width, options_.height = height;
+    return true;
+  }
+  if (options_.target == Target::fullscreen) return false;  // the display decides
+  SDL_SetWindowSize(window_, width, height);
+  update_output_size();
+  return true;
+}
+
+void Renderer::draw(const FanSnapshot& fan, const Overlay* overlay) {
+  if (options_.target != Target::offscreen) update_output_size();
+  if (!canvas_) return;
+  paint_fan(*canvas_, *text_, options_.style, fan);
+  if (overlay) paint_overlay(*canvas_, *text_, options_.style, *overlay);
+}
+
+bool Renderer::present() {
+  if (options_.target == Target::offscreen) return true;
+  if (!canvas_ || !texture_) return false;
+  const SDL_Surface* s = canvas_->surface();
+  if (SDL_UpdateTexture(texture_, nullptr, s->pixels, s->pitch) != 0) return false;
+  SDL_RenderCopy(sdl_renderer_, texture_, nullptr, nullptr);
+  SDL_RenderPresent(sdl_renderer_);
+  return true;
+}
+
+bool Renderer::save_png(const std::string& path, std::string* error) const {
+  if (!canvas_) {
+    set_error(error, path + ": nothing drawn");
+    return false;
+  }
+  if (IMG_SavePNG(canvas_->surface(), path.c_str()) != 0) {
+    set_error(error, path + ": " + IMG_GetError());
+    return false;
+  }
+  return true;
+}
+
+Rgba Renderer::read_pixel(int x, int y) const {
+  if (!canvas_ || x < 0 || y < 0 || x >= canvas_->width() || y >= canvas_->height()) return {};
+  const std::uint32_t p = canvas_->row(y)[x];
+  return {static_cast<std::uint8_t>(p >> 16), static_cast<std::uint8_t>(p >> 8),
+          static_cast<std::uint8_t>(p), static_cast<std::uint8_t>(p >> 24)};
+}
+
+int Renderer::width() const { return canvas_ ? canvas_->width() : 0; }
+int Renderer::height() const { return canvas_ ? canvas_->height() : 0; }
+
+float Renderer::pixel_density() const {
+  if (!window_ || !canvas_) return 1.0f;
+  int w = 0, h = 0;
+  SDL_GetWindowSize(window_, &w, &h);
+  return w > 0 ? static_cast<float>(canvas_->width()) / w : 1.0f;
+}
+
+std::uint32_t Renderer::window_id() const { return window_ ? SDL_GetWindowID(window_) : 0; }
+const std::string& Renderer::font_path() const {
+  static const std::string none;
+  return text_->available() ? text_->files().regular : none;
+}
+const SDL_Surface* Renderer::surface() const { return canvas_ ? canvas_->surface() : nullptr; }
+
+}  // namespace fandeck

@@ -1,0 +1,112 @@
+// Renderer: draws a FanSnapshot (and optionally the debug overlay) for one
+// target. Every target rasterises on the CPU into the same ARGB8888 canvas, so
+// a window, the kiosk screen, a screenshot and a test see identical pixels;
+// window targets then upload the canvas to a streaming texture and present it
+// with vsync.
+//
+// Coordinates: snapshot units are canvas pixels (x right, y down). On a high
+// DPI window the canvas has the drawable's size, which can differ from the
+// window's size in SDL coordinates: map mouse positions with pixel_density().
+//
+// SDL use: the offscreen target initialises no SDL subsystem at all (it needs
+// no display, GPU or video driver); window targets initialise SDL_INIT_VIDEO
+// (reference counted, released on destruction). The renderer never polls
+// events: the daemon owns the event loop and, on SDL_WINDOWEVENT_SIZE_CHANGED
+// for window_id(), calls update_output_size() and re-lays out the fan.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <string>
+
+#include <glm/vec2.hpp>
+
+#include "physics/fan_snapshot.h"
+#include "renderer/overlay.h"
+#include "renderer/style.h"
+
+struct SDL_Renderer;
+struct SDL_Surface;
+struct SDL_Texture;
+struct SDL_Window;
+
+namespace fandeck {
+
+class Canvas;
+class TextCache;
+
+enum class Target {
+  offscreen,   // a software surface only; save_png / read_pixel
+  window,      // a resizable development window
+  fullscreen,  // kiosk: SDL_WINDOW_FULLSCREEN_DESKTOP on the driver SDL picks (KMSDRM, Wayland, X11)
+};
+
+struct RendererOptions {
+  Target target = Target::offscreen;
+  int width = 1280;          // offscreen canvas / initial window size; fullscreen uses the display's mode
+  int height = 800;
+  std::string title = "fandeck";
+  std::string font_path;     // DejaVuSans.ttf override; empty: FANDECK_FONT, then the usual places
+  bool vsync = true;         // window targets: present synchronised with the refresh
+  bool software = false;     // window targets: force SDL's software renderer
+  int display = 0;           // fullscreen: display index
+  bool hide_cursor = true;   // fullscreen only
+  Style style;
+};
+
+struct Rgba {
+  std::uint8_t r = 0, g = 0, b = 0, a = 0;
+  friend bool operator==(const Rgba&, const Rgba&) = default;
+};
+
+class Renderer {
+ public:
+  // nullptr on failure, with the reason in *error. A missing font is not a
+  // failure (labels are left out, font_path() is empty) unless
+  // options.font_path names a file that cannot be read.
+  static std::unique_ptr<Renderer> create(const RendererOptions& options, std::string* error = nullptr);
+  ~Renderer();
+  Renderer(const Renderer&) = delete;
+  Renderer& operator=(const Renderer&) = delete;
+
+  // Paint the whole frame into the canvas. Window targets first adopt the
+  // drawable's current size.
+  void draw(const FanSnapshot& fan, const Overlay* overlay = nullptr);
+  // Show the last drawn frame (window targets; waits for vsync when enabled).
+  // Offscreen: nothing to do, returns true.
+  bool present();
+
+  bool save_png(const std::string& path, std::string* error = nullptr) const;
+  Rgba read_pixel(int x, int y) const;  // {0,0,0,0} outside the canvas
+
+  // Offscreen: a new canvas of that size. Window: asks for that window size
+  // (the canvas follows the drawable). False if the size is unusable.
+  bool resize(int width, int height);
+  // Window targets: adopt the drawable's size; true when it changed.
+  bool update_output_size();
+
+  int width() const;   // canvas pixels = snapshot units
+  int height() const;
+  float pixel_density() const;  // canvas pixels per window coordinate (1 offscreen)
+  Target target() const { return options_.target; }
+  SDL_Window* window() const { return window_; }
+  std::uint32_t window_id() const;  // 0 offscreen
+  const std::string& font_path() const;  // the font in use; empty when labels are off
+  const SDL_Surface* surface() const;    // the canvas, ARGB8888
+  Style& style() { return options_.style; }
+
+ private:
+  explicit Renderer(const RendererOptions& options);
+  bool open_window(std::string* error);
+  bool make_texture();
+
+  RendererOptions options_;
+  std::unique_ptr<Canvas> canvas_;
+  std::unique_ptr<TextCache> text_;
+  SDL_Window* window_ = nullptr;
+  SDL_Renderer* sdl_renderer_ = nullptr;
+  SDL_Texture* texture_ = nullptr;
+  bool video_ = false;
+};
+
+}  // namespace fandeck

@@ -1,0 +1,83 @@
+#include "renderer/text.h"
+
+#include <SDL.h>
+#include <SDL_ttf.h>
+
+namespace fandeck {
+
+namespace {
+
+constexpr std::size_t kMaxMasks = 2048;  // plenty for a catalogue; cleared beyond
+constexpr const char* kEllipsis = "\xE2\x80\xA6";
+
+void drop_last_code_point(std::string& s) {
+  while (!s.empty() && (static_cast<unsigned char>(s.back()) & 0xC0) == 0x80) s.pop_back();
+  if (!s.empty()) s.pop_back();
+}
+
+}  // namespace
+
+TextCache::TextCache(FontFiles files) : files_(std::move(files)) {
+  ttf_ready_ = TTF_Init() == 0;  // reference counted by SDL_ttf
+}
+
+TextCache::~TextCache() {
+  for (auto& [key, f] : fonts_)
+    if (f) TTF_CloseFont(f);
+  if (ttf_ready_) TTF_Quit();
+}
+
+TTF_Font* TextCache::font(int px, bool bold) {
+  const auto key = std::make_pair(px, bold);
+  if (auto it = fonts_.find(key); it != fonts_.end()) return it->second;
+  const std::string& path = bold ? files_.bold : files_.regular;
+  TTF_Font* f = TTF_OpenFont(path.c_str(), px);  // point size at 72 dpi = pixels
+  if (f) TTF_SetFontHinting(f, TTF_HINTING_LIGHT);
+  fonts_[key] = f;  // a failure is remembered too, so it is not retried each frame
+  return f;
+}
+
+const TextMask* TextCache::get(const std::string& text, int px, bool bold, int max_width) {
+  if (!available() || text.empty() || px < 4 || px > 512) return nullptr;
+  std::string key = std::to_string(px) + (bold ? "b" : "r") + std::to_string(max_width) + ":" + text;
+  if (auto it = masks_.find(key); it != masks_.end()) return it->second.w > 0 ? &it->second : nullptr;
+  if (masks_.size() >= kMaxMasks) masks_.clear();
+
+  TextMask& mask = masks_[key];  // stays empty (w == 0) if nothing can be drawn
+  TTF_Font* f = font(px, bold);
+  if (!f) return nullptr;
+
+  std::string shown = text;
+  int w = 0, h = 0;
+  if (TTF_SizeUTF8(f, shown.c_str(), &w, &h) != 0) return nullptr;
+  if (max_width > 0 && w > max_width) {
+    std::string base = text;
+    do {
+      drop_last_code_point(base);
+      while (!base.empty() && base.back() == ' ') base.pop_back();
+      shown = base + kEllipsis;
+      if (TTF_SizeUTF8(f, shown.c_str(), &w, &h) != 0) return nullptr;
+    } while (!base.empty() && w > max_width);
+    if (base.empty() || w > max_width) return nullptr;
+  }
+
+  SDL_Surface* rendered = TTF_RenderUTF8_Blended(f, shown.c_str(), SDL_Color{255, 255, 255, 255});
+  if (!rendered) return nullptr;
+  SDL_Surface* argb = SDL_ConvertSurfaceFormat(rendered, SDL_PIXELFORMAT_ARGB8888, 0);
+  SDL_FreeSurface(rendered);
+  if (!argb) return nullptr;
+  mask.w = argb->w;
+  mask.h = argb->h;
+  mask.ascent = TTF_FontAscent(f);
+  mask.alpha.resize(static_cast<std::size_t>(mask.w) * mask.h);
+  for (int y = 0; y < mask.h; ++y) {
+    const auto* src = reinterpret_cast<const std::uint32_t*>(static_cast<const std::uint8_t*>(argb->pixels) +
+                                                             static_cast<std::ptrdiff_t>(y) * argb->pitch);
+    for (int x = 0; x < mask.w; ++x)
+      mask.alpha[static_cast<std::size_t>(y) * mask.w + x] = static_cast<std::uint8_t>(src[x] >> 24);
+  }
+  SDL_FreeSurface(argb);
+  return mask.w > 0 ? &mask : nullptr;
+}
+
+}  // namespace fandeck

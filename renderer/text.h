@@ -1,0 +1,92 @@
+// Text: labels rasterised once by SDL2_ttf into alpha masks, cached, and
+// composited at any rotation with bilinear sampling.
+#pragma once
+
+#include <cmath>
+#include <cstdint>
+#include <map>
+#include <string>
+#include <unordered_map>
+#include <utility>
+#include <vector>
+
+#include <glm/geometric.hpp>
+#include <glm/vec2.hpp>
+
+#include "renderer/blade_shape.h"
+#include "renderer/canvas.h"
+#include "renderer/font_path.h"
+
+typedef struct _TTF_Font TTF_Font;
+
+namespace fandeck {
+
+struct TextMask {
+  int w = 0, h = 0;
+  int ascent = 0;                   // baseline, from the top
+  std::vector<std::uint8_t> alpha;  // w * h coverage
+  std::uint8_t at(int x, int y) const {
+    return (x < 0 || y < 0 || x >= w || y >= h) ? 0 : alpha[static_cast<std::size_t>(y) * w + x];
+  }
+};
+
+class TextCache {
+ public:
+  explicit TextCache(FontFiles files);
+  ~TextCache();
+  TextCache(const TextCache&) = delete;
+  TextCache& operator=(const TextCache&) = delete;
+
+  bool available() const { return ttf_ready_ && !files_.regular.empty(); }
+  const FontFiles& files() const { return files_; }
+
+  // `text` at a pixel size, shortened with an ellipsis to at most max_width px
+  // (no limit when max_width <= 0). nullptr when there is nothing to draw.
+  // Valid until the next call.
+  const TextMask* get(const std::string& text, int px, bool bold, int max_width);
+
+ private:
+  TTF_Font* font(int px, bool bold);
+
+  FontFiles files_;
+  bool ttf_ready_ = false;
+  std::map<std::pair<int, bool>, TTF_Font*> fonts_;
+  std::unordered_map<std::string, TextMask> masks_;
+};
+
+// Composite mask m in colour c: its top-left corner at `origin`, its baseline
+// along unit vector `dir` (y down, so "down" in the text is dir turned +90 deg).
+// coverage(p) in [0, 1] scales each pixel (1 everywhere for no clipping).
+template <class Coverage>
+void draw_text(Canvas& canvas, const TextMask& m, glm::vec2 origin, glm::vec2 dir, Rgb c,
+               Coverage coverage) {
+  const glm::vec2 down{-dir.y, dir.x};
+  const glm::vec2 corners[4] = {origin, origin + dir * float(m.w), origin + down * float(m.h),
+                                origin + dir * float(m.w) + down * float(m.h)};
+  float x0 = corners[0].x, x1 = x0, y0 = corners[0].y, y1 = y0;
+  for (const auto& k : corners) {
+    x0 = std::min(x0, k.x), x1 = std::max(x1, k.x);
+    y0 = std::min(y0, k.y), y1 = std::max(y1, k.y);
+  }
+  const int ix0 = std::max(0, static_cast<int>(std::floor(x0)) - 1);
+  const int iy0 = std::max(0, static_cast<int>(std::floor(y0)) - 1);
+  const int ix1 = std::min(canvas.width() - 1, static_cast<int>(std::ceil(x1)) + 1);
+  const int iy1 = std::min(canvas.height() - 1, static_cast<int>(std::ceil(y1)) + 1);
+  for (int y = iy0; y <= iy1; ++y) {
+    for (int x = ix0; x <= ix1; ++x) {
+      const glm::vec2 p{x + 0.5f, y + 0.5f};
+      const glm::vec2 q = p - origin;
+      const float s = glm::dot(q, dir) - 0.5f, t = glm::dot(q, down) - 0.5f;
+      if (s < -1 || t < -1 || s > m.w || t > m.h) continue;
+      const float fs = std::floor(s), ft = std::floor(t);
+      const int i = static_cast<int>(fs), j = static_cast<int>(ft);
+      const float a = s - fs, b = t - ft;
+      const float v = (m.at(i, j) * (1 - a) + m.at(i + 1, j) * a) * (1 - b) +
+                      (m.at(i, j + 1) * (1 - a) + m.at(i + 1, j + 1) * a) * b;
+      if (v <= 0.5f) continue;
+      canvas.blend(x, y, c, v / 255.0f * coverage(p));
+    }
+  }
+}
+
+}  // namespace fandeck
