@@ -64,11 +64,18 @@ PixelBox BladeShape::bounds(float grow, int w, int h) const {
   return b;
 }
 
-Span BladeShape::span(int y, float grow, int w) const {
-  // The grown outline lies inside six half-planes a.(p - pivot) <= c: behind
-  // the pivot, beyond the tip, the two tapered sides pushed out by reach, and
-  // the tip's two corners across the axis.
-  const float reach = radius_ + grow;
+Span BladeShape::core(int y, float depth, int w) const {
+  Span s = planes_span(y, radius_ - depth, w);
+  const float py = static_cast<float>(y) + 0.5f;
+  while (s.x0 <= s.x1 && distance({s.x0 + 0.5f, py}) > -depth) ++s.x0;
+  while (s.x1 >= s.x0 && distance({s.x1 + 0.5f, py}) > -depth) --s.x1;
+  return s;
+}
+
+Span BladeShape::planes_span(int y, float reach, int w) const {
+  // The triangle grown by reach lies inside six half-planes a.(p - pivot) <= c:
+  // behind the pivot, beyond the tip, the two tapered sides, and the two tip
+  // corners across the axis. For reach < 0 they bound the shrunk triangle.
   const float side_len = std::sqrt(inner_len_ * inner_len_ + inner_half_ * inner_half_);
   struct HalfPlane { glm::vec2 a; float c; };
   std::array<HalfPlane, 6> planes{

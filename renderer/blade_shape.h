@@ -41,7 +41,10 @@ class BladeShape {
   // Pixel rows/columns that can lie within `grow` px of the outline, clipped to w x h.
   PixelBox bounds(float grow, int w, int h) const;
   // Pixels of row y whose centres can lie within `grow` px of the outline.
-  Span span(int y, float grow, int w) const;
+  Span span(int y, float grow, int w) const { return planes_span(y, radius_ + grow, w); }
+  // Pixels of row y at least `depth` px inside the outline (distance <= -depth).
+  // Exact: the distance is convex along a row, so checking the ends suffices.
+  Span core(int y, float depth, int w) const;
 
   glm::vec2 pivot() const { return pivot_; }
   glm::vec2 axis() const { return axis_; }      // unit, pivot -> tip
@@ -53,6 +56,16 @@ class BladeShape {
   float width_at(float u) const {
     if (inner_len_ <= 0) return 2 * radius_;
     return 2 * (radius_ + inner_half_ * std::clamp(u / inner_len_, 0.0f, 1.0f));
+  }
+
+  // True when `inner` lies wholly at least `margin` px inside this shape. The
+  // distance is convex and 1-Lipschitz, so testing inner's triangle corners
+  // against depth margin + inner's radius is exact enough and never wrong.
+  bool covers(const BladeShape& inner, float margin) const {
+    const glm::vec2 base = inner.pivot_ + inner.axis_ * inner.inner_len_;
+    const glm::vec2 side = inner.normal_ * inner.inner_half_;
+    const float limit = -(margin + inner.radius_);
+    return distance(inner.pivot_) <= limit && distance(base + side) <= limit && distance(base - side) <= limit;
   }
 
   // The same shape moved by `by` (shadows).
@@ -71,6 +84,10 @@ class BladeShape {
     const float dx = px - (ax + t * ex), dy = py - (ay + t * ey);
     return std::sqrt(dx * dx + dy * dy);
   }
+
+  // Row y against the inner triangle's half-planes pushed out by `reach`
+  // (inward when negative); covers every pixel within reach of the triangle.
+  Span planes_span(int y, float reach, int w) const;
 
   glm::vec2 pivot_{0, 0};
   glm::vec2 axis_{1, 0};

@@ -28,6 +28,7 @@ double luminance(Rgb c) {
   return 0.2126 * lin(c.r) + 0.7152 * lin(c.g) + 0.0722 * lin(c.b);
 }
 
+// The shadow of `shape`, except where the shape's own body will cover it.
 void paint_shadow(Canvas& canvas, const BladeShape& shape, const Style& style) {
   if (style.shadow_alpha <= 0) return;
   const BladeShape s = shape.moved(style.shadow_offset);
@@ -35,7 +36,12 @@ void paint_shadow(Canvas& canvas, const BladeShape& shape, const Style& style) {
   const PixelBox box = s.bounds(blur, canvas.width(), canvas.height());
   for (int y = box.y0; y <= box.y1; ++y) {
     const Span sp = s.span(y, blur, canvas.width());
+    const Span hidden = shape.core(y, 0.5f, canvas.width());
     for (int x = sp.x0; x <= sp.x1; ++x) {
+      if (x == hidden.x0 && hidden.x1 >= hidden.x0) {
+        x = hidden.x1;
+        continue;
+      }
       const float d = s.distance({x + 0.5f, y + 0.5f});
       if (d >= blur) continue;
       canvas.blend(x, y, kBlack, style.shadow_alpha * (1 - smoothstep(-blur, blur, d)));
@@ -52,10 +58,19 @@ struct Rim {
 void paint_body(Canvas& canvas, const BladeShape& s, Rgb fill, const Style& style, const Rim* rim) {
   const Rgb edge = mix(fill, kBlack, std::clamp(style.outline_alpha, 0.0f, 1.0f));
   const float band = std::max(style.outline_px, 0.0f);
+  // Pixels this deep are plain fill: written in one go, no distance needed.
+  const float solid = rim ? rim->inset + 1.5f : band + 0.5f;
+  const std::uint32_t packed = pack_rgb(fill);
   const PixelBox box = s.bounds(1, canvas.width(), canvas.height());
   for (int y = box.y0; y <= box.y1; ++y) {
     const Span sp = s.span(y, 1, canvas.width());
+    const Span core = s.core(y, solid, canvas.width());
     for (int x = sp.x0; x <= sp.x1; ++x) {
+      if (x == core.x0 && core.x1 >= core.x0) {
+        std::fill(canvas.row(y) + core.x0, canvas.row(y) + core.x1 + 1, packed);
+        x = core.x1;
+        continue;
+      }
       const float d = s.distance({x + 0.5f, y + 0.5f});
       if (d >= 0.5f) continue;
       Rgb c = fill;
@@ -138,11 +153,20 @@ void paint_rivet(Canvas& canvas, const Style& style, const Rivet& k) {
            Rgb{255, 255, 255}, 0.55f);
 }
 
+// A blade, its children beneath it first. A child wholly hidden under its
+// parent (collapsed sub-blades) is skipped: it would change no visible pixel
+// but its shadow would thicken the parent's.
 void paint_blade(Canvas& canvas, TextCache& text, const Style& style, const BladeSnapshot& b,
                  std::vector<Rivet>& rivets, int depth) {
   if (depth > kMaxDepth) return;
-  for (const auto& child : b.children) paint_blade(canvas, text, style, child, rivets, depth + 1);
   const auto shape = BladeShape::from(b, style.pivot_width_ratio);
+  for (const auto& child : b.children) {
+    if (shape) {
+      const auto cs = BladeShape::from(child, style.pivot_width_ratio);
+      if (cs && child.children.empty() && shape->covers(*cs, 1.0f)) continue;
+    }
+    paint_blade(canvas, text, style, child, rivets, depth + 1);
+  }
   if (!shape) return;
   const Rgb fill = to_rgb(b.rgb);
   paint_shadow(canvas, *shape, style);

@@ -69,12 +69,12 @@ const TextMask* TextCache::get(const std::string& text, int px, bool bold, int m
   mask.w = argb->w;
   mask.h = argb->h;
   mask.ascent = TTF_FontAscent(f);
-  mask.alpha.resize(static_cast<std::size_t>(mask.w) * mask.h);
+  mask.alpha.assign(static_cast<std::size_t>(mask.w + 2) * (mask.h + 2), 0);
   for (int y = 0; y < mask.h; ++y) {
     const auto* src = reinterpret_cast<const std::uint32_t*>(static_cast<const std::uint8_t*>(argb->pixels) +
                                                              static_cast<std::ptrdiff_t>(y) * argb->pitch);
     for (int x = 0; x < mask.w; ++x)
-      mask.alpha[static_cast<std::size_t>(y) * mask.w + x] = static_cast<std::uint8_t>(src[x] >> 24);
+      mask.alpha[static_cast<std::size_t>(y + 1) * (mask.w + 2) + (x + 1)] = static_cast<std::uint8_t>(src[x] >> 24);
   }
   SDL_FreeSurface(argb);
   return mask.w > 0 ? &mask : nullptr;

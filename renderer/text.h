@@ -22,11 +22,13 @@ typedef struct _TTF_Font TTF_Font;
 namespace fandeck {
 
 struct TextMask {
-  int w = 0, h = 0;
+  int w = 0, h = 0;                 // the text's size in pixels
   int ascent = 0;                   // baseline, from the top
-  std::vector<std::uint8_t> alpha;  // w * h coverage
-  std::uint8_t at(int x, int y) const {
-    return (x < 0 || y < 0 || x >= w || y >= h) ? 0 : alpha[static_cast<std::size_t>(y) * w + x];
+  // (w + 2) x (h + 2) coverage: the text with a transparent one-texel border,
+  // so bilinear sampling needs no bounds checks.
+  std::vector<std::uint8_t> alpha;
+  std::uint8_t at(int x, int y) const {  // x in [-1, w], y in [-1, h]
+    return alpha[static_cast<std::size_t>(y + 1) * (w + 2) + (x + 1)];
   }
 };
 
@@ -68,16 +70,32 @@ void draw_text(Canvas& canvas, const TextMask& m, glm::vec2 origin, glm::vec2 di
     x0 = std::min(x0, k.x), x1 = std::max(x1, k.x);
     y0 = std::min(y0, k.y), y1 = std::max(y1, k.y);
   }
-  const int ix0 = std::max(0, static_cast<int>(std::floor(x0)) - 1);
   const int iy0 = std::max(0, static_cast<int>(std::floor(y0)) - 1);
-  const int ix1 = std::min(canvas.width() - 1, static_cast<int>(std::ceil(x1)) + 1);
   const int iy1 = std::min(canvas.height() - 1, static_cast<int>(std::ceil(y1)) + 1);
+  const float bx0 = std::max(0.0f, std::floor(x0) - 1);
+  const float bx1 = std::min(canvas.width() - 1.0f, std::ceil(x1) + 1);
   for (int y = iy0; y <= iy1; ++y) {
-    for (int x = ix0; x <= ix1; ++x) {
+    // Only the pixels of this row that can touch the rotated rectangle.
+    float lo = bx0, hi = bx1;
+    const float py = y + 0.5f - origin.y;
+    auto clip = [&](glm::vec2 axis, float from, float to) {  // from <= (p-origin).axis <= to
+      if (std::abs(axis.x) < 1e-6f) {
+        const float v = py * axis.y;
+        if (v < from || v > to) hi = lo - 1;
+        return;
+      }
+      float a = (from - py * axis.y) / axis.x + origin.x - 0.5f;
+      float b = (to - py * axis.y) / axis.x + origin.x - 0.5f;
+      if (a > b) std::swap(a, b);
+      lo = std::max(lo, std::floor(a)), hi = std::min(hi, std::ceil(b));
+    };
+    clip(dir, -0.5f, m.w + 0.5f);
+    clip(down, -0.5f, m.h + 0.5f);
+    for (int x = static_cast<int>(lo); x <= static_cast<int>(hi); ++x) {
       const glm::vec2 p{x + 0.5f, y + 0.5f};
       const glm::vec2 q = p - origin;
       const float s = glm::dot(q, dir) - 0.5f, t = glm::dot(q, down) - 0.5f;
-      if (s < -1 || t < -1 || s > m.w || t > m.h) continue;
+      if (!(s >= -1 && t >= -1 && s < m.w && t < m.h)) continue;
       const float fs = std::floor(s), ft = std::floor(t);
       const int i = static_cast<int>(fs), j = static_cast<int>(ft);
       const float a = s - fs, b = t - ft;

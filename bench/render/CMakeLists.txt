@@ -1,0 +1,5 @@
+# bench-render: CPU cost of drawing one 1920x1080 frame of a 12x8 fan.
+find_package(nlohmann_json 3 REQUIRED)
+add_executable(bench-render bench_render.cpp)
+target_include_directories(bench-render PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(bench-render PRIVATE fandeck_renderer nlohmann_json::nlohmann_json)
