@@ -46,6 +46,9 @@ std::unique_ptr<Renderer> Renderer::create(const RendererOptions& options, std::
 }
 
 bool Renderer::open_window(std::string* error) {
+  // Software means no GPU at all: otherwise SDL may open an OpenGL context
+  // just to decide how to back the window surface.
+  if (options_.software) SDL_SetHint(SDL_HINT_FRAMEBUFFER_ACCELERATION, "0");
   if (SDL_InitSubSystem(SDL_INIT_VIDEO) != 0) {
     set_error(error, sdl_error("SDL video"));
     return false;

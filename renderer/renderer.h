@@ -48,7 +48,7 @@ struct RendererOptions {
   std::string title = "fandeck";
   std::string font_path;     // DejaVuSans.ttf override; empty: FANDECK_FONT, then the usual places
   bool vsync = true;         // window targets: present synchronised with the refresh
-  bool software = false;     // window targets: force SDL's software renderer
+  bool software = false;     // window targets: SDL's software renderer, no GPU (sets SDL_HINT_FRAMEBUFFER_ACCELERATION=0)
   int display = 0;           // fullscreen: display index
   bool hide_cursor = true;   // fullscreen only
   Style style;

@@ -407,3 +407,21 @@ TEST_CASE("renderer: a window under SDL's offscreen video driver shows the offsc
   off->draw(f);
   CHECK(same_pixels(w->surface(), off->surface()));
 }
+
+TEST_CASE("renderer: full screen takes the display's size") {
+  ::setenv("SDL_VIDEODRIVER", "offscreen", 1);
+  RendererOptions o;
+  o.target = Target::fullscreen;
+  o.software = true;
+  std::string error;
+  auto w = Renderer::create(o, &error);
+  INFO(error);
+  REQUIRE(w);
+  SDL_DisplayMode mode;
+  REQUIRE(SDL_GetDesktopDisplayMode(0, &mode) == 0);
+  CHECK(w->width() == mode.w);
+  CHECK(w->height() == mode.h);
+  CHECK_FALSE(w->resize(640, 400));  // the display decides
+  w->draw(sample::open_fan(w->width(), w->height()));
+  CHECK(w->present());
+}
