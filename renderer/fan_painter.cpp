@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <vector>
 
 #include "renderer/blade_shape.h"
@@ -11,7 +12,8 @@ namespace fandeck {
 namespace {
 
 constexpr Rgb kBlack{0, 0, 0};
-constexpr int kMaxDepth = 8;  // sub-blade nesting drawn; deeper is bad input
+constexpr int kMaxDepth = 8;           // sub-blade nesting drawn; deeper is bad input
+constexpr std::size_t kMaxItems = 4096;  // shapes drawn per frame; more is bad input
 
 Rgb to_rgb(const std::array<std::uint8_t, 3>& c) { return {c[0], c[1], c[2]}; }
 
@@ -56,7 +58,10 @@ struct Rim {
 };
 
 void paint_body(Canvas& canvas, const BladeShape& s, Rgb fill, const Style& style, const Rim* rim) {
-  const Rgb edge = mix(fill, kBlack, std::clamp(style.outline_alpha, 0.0f, 1.0f));
+  // Blades get a dark edge; the cover a trim in its rim colour, which also
+  // reads against a dark background.
+  const Rgb edge = rim ? mix(fill, rim->colour, rim->alpha * 0.8f)
+                       : mix(fill, kBlack, std::clamp(style.outline_alpha, 0.0f, 1.0f));
   const float band = std::max(style.outline_px, 0.0f);
   // Pixels this deep are plain fill: written in one go, no distance needed.
   const float solid = rim ? rim->inset + 1.5f : band + 0.5f;
@@ -90,6 +95,7 @@ void paint_body(Canvas& canvas, const BladeShape& s, Rgb fill, const Style& styl
 // upside down, shortened with an ellipsis where the taper gets too narrow.
 void paint_label(Canvas& canvas, TextCache& text, const Style& style, const BladeShape& s,
                  const std::string& label, Rgb fill, bool title) {
+  const Rgb colour = title ? title_colour(style, fill) : label_colour(style, fill);
   if (label.empty() || !text.available()) return;
   const float w = s.tip_width();
   const float want = w * (title ? style.title_size_ratio : style.label_size_ratio);
@@ -118,7 +124,7 @@ void paint_label(Canvas& canvas, TextCache& text, const Style& style, const Blad
   const glm::vec2 down{-dir.y, dir.x};
   // Centre the capitals' middle (about 0.36 em above the baseline) on the axis.
   const glm::vec2 origin = centre - dir * (m->w / 2.0f) - down * (m->ascent - 0.36f * px);
-  draw_text(canvas, *m, origin, dir, label_colour(style, fill), [&s](glm::vec2 p) {
+  draw_text(canvas, *m, origin, dir, colour, [&s](glm::vec2 p) {
     return std::clamp(-s.distance(p) - 1.0f, 0.0f, 1.0f);  // never spills past the edge
   });
 }
@@ -153,37 +159,36 @@ void paint_rivet(Canvas& canvas, const Style& style, const Rivet& k) {
            Rgb{255, 255, 255}, 0.55f);
 }
 
-// A blade, its children beneath it first. A child wholly hidden under its
-// parent (collapsed sub-blades) is skipped: it would change no visible pixel
-// but its shadow would thicken the parent's.
-void paint_blade(Canvas& canvas, TextCache& text, const Style& style, const BladeSnapshot& b,
-                 std::vector<Rivet>& rivets, int depth) {
-  if (depth > kMaxDepth) return;
-  const auto shape = BladeShape::from(b, style.pivot_width_ratio);
-  for (const auto& child : b.children) {
-    if (shape) {
-      const auto cs = BladeShape::from(child, style.pivot_width_ratio);
-      if (cs && child.children.empty() && shape->covers(*cs, 1.0f)) continue;
-    }
-    paint_blade(canvas, text, style, child, rivets, depth + 1);
-  }
-  if (!shape) return;
-  const Rgb fill = to_rgb(b.rgb);
-  paint_shadow(canvas, *shape, style);
-  paint_body(canvas, *shape, fill, style, nullptr);
-  paint_label(canvas, text, style, *shape, b.label, fill, false);
-  if (b.attached && depth == 0) note_rivet(rivets, *shape);
+// One shape in draw order.
+struct Item {
+  const BladeSnapshot* blade;
+  std::optional<BladeShape> shape;
+  bool cover;
+  int depth;
+};
+
+// Draw order: each blade's children (recursively) beneath it, blades in
+// snapshot order, the cover last.
+void flatten(const BladeSnapshot& b, const Style& style, int depth, std::vector<Item>& out) {
+  if (depth > kMaxDepth || out.size() >= kMaxItems) return;
+  for (const auto& child : b.children) flatten(child, style, depth + 1, out);
+  out.push_back({&b, BladeShape::from(b, style.pivot_width_ratio), false, depth});
 }
 
 }  // namespace
 
+double contrast_ratio(Rgb a, Rgb b) {
+  const double la = luminance(a), lb = luminance(b);
+  return (std::max(la, lb) + 0.05) / (std::min(la, lb) + 0.05);
+}
+
 Rgb label_colour(const Style& style, Rgb fill) {
-  const double lf = luminance(fill);
-  auto contrast = [lf](Rgb c) {
-    const double lc = luminance(c);
-    return (std::max(lf, lc) + 0.05) / (std::min(lf, lc) + 0.05);
-  };
-  return contrast(style.text_dark) >= contrast(style.text_light) ? style.text_dark : style.text_light;
+  return contrast_ratio(style.text_dark, fill) >= contrast_ratio(style.text_light, fill) ? style.text_dark
+                                                                                          : style.text_light;
+}
+
+Rgb title_colour(const Style& style, Rgb cover) {
+  return contrast_ratio(style.cover_rim, cover) >= 4.5 ? style.cover_rim : label_colour(style, cover);
 }
 
 Rgb cover_fill(const Style& style, Rgb rgb) {
@@ -192,16 +197,31 @@ Rgb cover_fill(const Style& style, Rgb rgb) {
 
 void paint_fan(Canvas& canvas, TextCache& text, const Style& style, const FanSnapshot& fan) {
   canvas.paint_background(style);
-  std::vector<Rivet> rivets;
-  for (const auto& b : fan.blades) paint_blade(canvas, text, style, b, rivets, 0);
+  std::vector<Item> items;
+  for (const auto& b : fan.blades) flatten(b, style, 0, items);
+  items.push_back({&fan.cover, BladeShape::from(fan.cover, style.pivot_width_ratio), true, 0});
 
-  if (const auto cover = BladeShape::from(fan.cover, style.pivot_width_ratio)) {
-    const Rgb fill = cover_fill(style, to_rgb(fan.cover.rgb));
+  std::vector<Rivet> rivets;
+  for (std::size_t i = 0; i < items.size(); ++i) {
+    const Item& it = items[i];
+    if (!it.shape) continue;
+    if (it.blade->attached && it.depth == 0) note_rivet(rivets, *it.shape);
+    // A shape wholly under a later one (a collapsed sub-blade under its
+    // parent, the blades of a closed fan under the cover) changes no visible
+    // pixel, but its shadow would darken the one above: leave it out. The
+    // quarter pixel of slack lets identical shapes (a stack) hide each other
+    // despite rounding.
+    bool hidden = false;
+    for (std::size_t j = i + 1; j < items.size() && !hidden; ++j)
+      hidden = items[j].shape && items[j].shape->covers(*it.shape, -0.25f);
+    if (hidden) continue;
+
+    const Rgb own = to_rgb(it.blade->rgb);
+    const Rgb fill = it.cover ? cover_fill(style, own) : own;
     const Rim rim{style.cover_rim_inset_px, style.cover_rim, style.cover_rim_alpha};
-    paint_shadow(canvas, *cover, style);
-    paint_body(canvas, *cover, fill, style, &rim);
-    paint_label(canvas, text, style, *cover, fan.cover.label, fill, true);
-    if (fan.cover.attached) note_rivet(rivets, *cover);
+    paint_shadow(canvas, *it.shape, style);
+    paint_body(canvas, *it.shape, fill, style, it.cover ? &rim : nullptr);
+    paint_label(canvas, text, style, *it.shape, it.blade->label, fill, it.cover);
   }
   for (const auto& k : rivets) paint_rivet(canvas, style, k);
 }

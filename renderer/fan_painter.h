@@ -21,6 +21,13 @@ void paint_fan(Canvas& canvas, TextCache& text, const Style& style, const FanSna
 // `fill`, by WCAG relative luminance.
 Rgb label_colour(const Style& style, Rgb fill);
 
+// The cover title's colour: style.cover_rim where it contrasts enough (4.5:1),
+// else label_colour.
+Rgb title_colour(const Style& style, Rgb cover);
+
+// WCAG contrast ratio of two colours, 1 to 21.
+double contrast_ratio(Rgb a, Rgb b);
+
 // The cover's fill: its catalogue colour darkened by style.cover_shade.
 Rgb cover_fill(const Style& style, Rgb rgb);
 

@@ -27,12 +27,12 @@ struct Style {
   float shadow_blur_px = 7.0f;
   glm::vec2 shadow_offset{2.0f, 3.5f};
 
-  // The cover: its own colour darkened by this factor, with an inset rim and a
-  // bold title.
-  float cover_shade = 0.45f;
+  // The cover: its own colour darkened by this factor, trimmed at the edge and
+  // by an inset line in the rim colour, with a bold title.
+  float cover_shade = 0.55f;
   float cover_rim_inset_px = 5.0f;
-  Rgb cover_rim{0xe8, 0xd9, 0xb0};
-  float cover_rim_alpha = 0.55f;
+  Rgb cover_rim{0xe3, 0xc7, 0x8a};
+  float cover_rim_alpha = 0.7f;
 
   Rgb text_dark{0x1c, 0x1e, 0x22};  // label colour: whichever of the two
   Rgb text_light{0xfb, 0xfa, 0xf6}; // contrasts more with the blade

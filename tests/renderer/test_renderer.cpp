@@ -101,7 +101,7 @@ TEST_CASE("renderer: the cover is drawn on top, in its darkened colour, with a t
   f.cover = sample::blade(-1, "", {0x5a, 0x70, 0xa0}, {150, 320}, 0, 420, 80);
   r->draw(f);
   const Rgb cover = cover_fill(r->style(), Rgb{0x5a, 0x70, 0xa0});
-  CHECK(cover == Rgb{0x29, 0x32, 0x48});  // 0.45 of the catalogue colour
+  CHECK(cover == Rgb{0x32, 0x3e, 0x58});  // 0.55 of the catalogue colour
   CHECK(r->read_pixel(250, 320) == rgba(cover));
   CHECK(r->read_pixel(250, 320) != rgba(kLinen));
 
@@ -115,10 +115,12 @@ TEST_CASE("renderer: the cover is drawn on top, in its darkened colour, with a t
 
   f.cover.label = "fandeck";
   r->draw(f);
+  const Rgb ink = title_colour(r->style(), cover);
+  CHECK(contrast_ratio(ink, cover) >= 4.5);
   int title = 0;
   for (int y = 290; y < 350; ++y)
     for (int x = 160; x < 570; ++x)
-      if (luma(r->read_pixel(x, y)) > 200) ++title;  // light title on the dark cover
+      if (diff(r->read_pixel(x, y), rgba(ink)) < 30) ++title;
   CHECK(title > 80);
 }
 
