@@ -39,9 +39,14 @@ void paint_shadow(Canvas& canvas, const BladeShape& shape, const Style& style) {
   for (int y = box.y0; y <= box.y1; ++y) {
     const Span sp = s.span(y, blur, canvas.width());
     const Span hidden = shape.core(y, 0.5f, canvas.width());
+    const Span solid = s.core(y, blur, canvas.width());  // full shadow strength, no distance needed
     for (int x = sp.x0; x <= sp.x1; ++x) {
       if (x == hidden.x0 && hidden.x1 >= hidden.x0) {
         x = hidden.x1;
+        continue;
+      }
+      if (x >= solid.x0 && x <= solid.x1) {
+        canvas.blend(x, y, kBlack, style.shadow_alpha);
         continue;
       }
       const float d = s.distance({x + 0.5f, y + 0.5f});
