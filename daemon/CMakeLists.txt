@@ -22,3 +22,14 @@ target_link_libraries(fandeck_daemon PUBLIC
 add_executable(fandeck main.cpp)
 target_link_libraries(fandeck PRIVATE fandeck_daemon)
 install(TARGETS fandeck RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+
+# Kiosk pieces: configuration, control socket, signals, sd_notify.
+pkg_check_modules(TOMLPLUSPLUS REQUIRED IMPORTED_TARGET tomlplusplus)
+target_sources(fandeck_daemon PRIVATE
+  config.cpp
+  control.cpp
+  control_command.cpp
+  control_signals.cpp
+  notify.cpp
+)
+target_link_libraries(fandeck_daemon PRIVATE PkgConfig::TOMLPLUSPLUS)

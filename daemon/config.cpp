@@ -1,0 +1,457 @@
+#include "daemon/config.h"
+
+#include <cerrno>
+#include <cmath>
+#include <cstring>
+#include <fstream>
+#include <iterator>
+#include <ostream>
+#include <set>
+#include <sstream>
+#include <utility>
+
+#include <toml++/toml.h>
+
+namespace fandeck {
+namespace {
+
+CatalogueEntry entry(const char* label, std::array<std::uint8_t, 3> rgb,
+                     std::vector<CatalogueEntry> children = {}) {
+  return CatalogueEntry{label, rgb, std::move(children)};
+}
+
+// A paint maker's fan deck: eight families, each with a few named shades.
+Catalogue demo_catalogue() {
+  Catalogue c;
+  c.title = "Paint colours";
+  c.cover_rgb = {0x2b, 0x2d, 0x42};
+  c.categories = {
+      entry("Reds", {0xc0, 0x39, 0x2b},
+            {entry("Crimson", {0xdc, 0x14, 0x3c}), entry("Brick", {0x9c, 0x3d, 0x2e}),
+             entry("Poppy", {0xe3, 0x4a, 0x33}), entry("Rosewood", {0x65, 0x00, 0x0b})}),
+      entry("Oranges", {0xe6, 0x7e, 0x22},
+            {entry("Tangerine", {0xf2, 0x85, 0x00}), entry("Terracotta", {0xc8, 0x5a, 0x3a}),
+             entry("Apricot", {0xfb, 0xce, 0xb1})}),
+      entry("Yellows", {0xf1, 0xc4, 0x0f},
+            {entry("Ochre", {0xcc, 0x77, 0x22}), entry("Mustard", {0xe1, 0xad, 0x01}),
+             entry("Lemon", {0xff, 0xf4, 0x4f}), entry("Straw", {0xe4, 0xd9, 0x6f})}),
+      entry("Greens", {0x27, 0xae, 0x60},
+            {entry("Sage", {0x9c, 0xaf, 0x88}), entry("Olive", {0x80, 0x80, 0x00}),
+             entry("Emerald", {0x50, 0xc8, 0x78}), entry("Forest", {0x22, 0x8b, 0x22})}),
+      entry("Blues", {0x29, 0x80, 0xb9},
+            {entry("Navy", {0x1f, 0x2a, 0x44}), entry("Cobalt", {0x00, 0x47, 0xab}),
+             entry("Sky", {0x87, 0xce, 0xeb}), entry("Teal", {0x00, 0x80, 0x80})}),
+      entry("Purples", {0x8e, 0x44, 0xad},
+            {entry("Lavender", {0xb5, 0x7e, 0xdc}), entry("Plum", {0x8e, 0x45, 0x85}),
+             entry("Aubergine", {0x3b, 0x0a, 0x45})}),
+      entry("Neutrals", {0xbd, 0xb7, 0x6b},
+            {entry("Linen", {0xfa, 0xf0, 0xe6}), entry("Taupe", {0x48, 0x3c, 0x32}),
+             entry("Sand", {0xc2, 0xb2, 0x80}), entry("Stone", {0x92, 0x8e, 0x85})}),
+      entry("Greys", {0x7f, 0x8c, 0x8d},
+            {entry("Charcoal", {0x36, 0x45, 0x4f}), entry("Slate", {0x70, 0x80, 0x90}),
+             entry("Dove", {0xd3, 0xd3, 0xd3})}),
+  };
+  return c;
+}
+
+// A user's mistake, thrown from deep in the reader and caught once.
+struct Fault {
+  std::uint32_t line = 0;
+  std::string reason;
+};
+
+std::string format_number(double v) {
+  std::ostringstream s;
+  s << v;
+  return s.str();
+}
+
+const char* type_name(const toml::node& n) {
+  switch (n.type()) {
+    case toml::node_type::table: return "a table";
+    case toml::node_type::array: return "an array";
+    case toml::node_type::string: return "a string";
+    case toml::node_type::integer: return "an integer";
+    case toml::node_type::floating_point: return "a number";
+    case toml::node_type::boolean: return "a boolean";
+    default: return "a date or time";
+  }
+}
+
+std::uint32_t line_of(const toml::node& n) { return n.source().begin.line; }
+
+// Reads the keys of one table and remembers which it read, so finish() can
+// turn every other key into an "unknown key" error: typos must not pass.
+class Section {
+ public:
+  Section(const toml::table& table, std::string name) : t_(table), name_(std::move(name)) {}
+
+  std::string key_name(std::string_view key) const {
+    return name_.empty() ? std::string(key) : name_ + "." + std::string(key);
+  }
+
+  const toml::node* take(std::string_view key) {
+    known_.emplace(key);
+    return t_.get(key);
+  }
+
+  std::uint32_t line() const { return line_of(t_); }
+  std::uint32_t line(std::string_view key) const {
+    const toml::node* n = t_.get(key);
+    return n ? line_of(*n) : line();
+  }
+
+  [[noreturn]] void fail(const toml::node& n, std::string_view key, const std::string& what) const {
+    throw Fault{line_of(n), key_name(key) + ": " + what};
+  }
+
+  void number(std::string_view key, double& out, double lo, double hi, bool lo_open = false,
+              bool hi_open = false) {
+    const toml::node* n = take(key);
+    if (!n) return;
+    std::optional<double> v;
+    if (n->is_integer()) v = static_cast<double>(n->as_integer()->get());
+    if (n->is_floating_point()) v = n->as_floating_point()->get();
+    if (!v) fail(*n, key, std::string("expected a number, got ") + type_name(*n));
+    const bool below = lo_open ? !(*v > lo) : !(*v >= lo);
+    const bool above = hi_open ? !(*v < hi) : !(*v <= hi);
+    if (!std::isfinite(*v) || below || above) {
+      fail(*n, key,
+           std::string("must be in ") + (lo_open ? "(" : "[") + format_number(lo) + ", " +
+               format_number(hi) + (hi_open ? ")" : "]") + ", got " + format_number(*v));
+    }
+    out = *v;
+  }
+
+  void integer(std::string_view key, int& out, int lo, int hi) {
+    const toml::node* n = take(key);
+    if (!n) return;
+    if (!n->is_integer()) fail(*n, key, std::string("expected an integer, got ") + type_name(*n));
+    const std::int64_t v = n->as_integer()->get();
+    if (v < lo || v > hi) {
+      fail(*n, key, "must be in [" + std::to_string(lo) + ", " + std::to_string(hi) + "], got " +
+                        std::to_string(v));
+    }
+    out = static_cast<int>(v);
+  }
+
+  void boolean(std::string_view key, bool& out) {
+    const toml::node* n = take(key);
+    if (!n) return;
+    if (!n->is_boolean()) fail(*n, key, std::string("expected true or false, got ") + type_name(*n));
+    out = n->as_boolean()->get();
+  }
+
+  // Returns whether the key was present.
+  bool string(std::string_view key, std::string& out) {
+    const toml::node* n = take(key);
+    if (!n) return false;
+    if (!n->is_string()) fail(*n, key, std::string("expected a string, got ") + type_name(*n));
+    out = n->as_string()->get();
+    return true;
+  }
+
+  const toml::table* table(std::string_view key) {
+    const toml::node* n = take(key);
+    if (!n) return nullptr;
+    if (!n->is_table()) fail(*n, key, std::string("expected a table, got ") + type_name(*n));
+    return n->as_table();
+  }
+
+  // Unknown keys are errors; the earliest in the file is reported.
+  void finish() const {
+    const toml::key* first = nullptr;
+    for (auto&& [k, v] : t_) {
+      (void)v;
+      if (known_.count(std::string(k.str()))) continue;
+      if (!first || k.source().begin.line < first->source().begin.line) first = &k;
+    }
+    if (first) {
+      std::uint32_t line = first->source().begin.line;
+      if (line == 0) line = line_of(*t_.get(first->str()));
+      throw Fault{line, "unknown key '" + key_name(first->str()) + "'"};
+    }
+  }
+
+ private:
+  const toml::table& t_;
+  std::string name_;
+  std::set<std::string, std::less<>> known_;
+};
+
+int hex_digit(char c) {
+  if (c >= '0' && c <= '9') return c - '0';
+  if (c >= 'a' && c <= 'f') return c - 'a' + 10;
+  if (c >= 'A' && c <= 'F') return c - 'A' + 10;
+  return -1;
+}
+
+void read_colour(Section& s, std::string_view key, std::array<std::uint8_t, 3>& out,
+                 bool required) {
+  std::string text;
+  if (!s.string(key, text)) {
+    if (required) throw Fault{s.line(), s.key_name(key) + ": missing (\"#rrggbb\")"};
+    return;
+  }
+  bool ok = text.size() == 7 && text[0] == '#';
+  std::array<std::uint8_t, 3> rgb{};
+  for (int i = 0; ok && i < 3; ++i) {
+    const int hi = hex_digit(text[1 + 2 * i]), lo = hex_digit(text[2 + 2 * i]);
+    ok = hi >= 0 && lo >= 0;
+    rgb[i] = static_cast<std::uint8_t>(hi * 16 + lo);
+  }
+  if (!ok) {
+    throw Fault{s.line(key), s.key_name(key) + ": expected a colour \"#rrggbb\", got \"" +
+                                 text.substr(0, 32) + "\""};
+  }
+  out = rgb;
+}
+
+void read_label(Section& s, std::string& out) {
+  if (!s.string("label", out)) throw Fault{s.line(), s.key_name("label") + ": missing"};
+  if (out.empty()) throw Fault{s.line("label"), s.key_name("label") + ": must not be empty"};
+  if (out.size() > 80) throw Fault{s.line("label"), s.key_name("label") + ": longer than 80 bytes"};
+  for (unsigned char c : out) {
+    if (c < 0x20 || c == 0x7f) {
+      throw Fault{s.line("label"), s.key_name("label") + ": control characters are not allowed"};
+    }
+  }
+}
+
+// An array of tables such as [[catalogue.category]]; each element is read by `read`.
+template <class Read>
+std::vector<CatalogueEntry> read_entries(Section& parent, std::string_view key, std::size_t min,
+                                         std::size_t max, Read read) {
+  const toml::node* n = parent.take(key);
+  if (!n) return {};
+  const toml::array* arr = n->as_array();
+  if (!arr || !arr->is_array_of_tables()) {
+    parent.fail(*n, key, std::string("expected an array of tables ([[") + parent.key_name(key) +
+                             "]]), got " + type_name(*n));
+  }
+  if (arr->size() < min || arr->size() > max) {
+    parent.fail(*n, key, "needs " + std::to_string(min) + " to " + std::to_string(max) +
+                             " entries, got " + std::to_string(arr->size()));
+  }
+  std::vector<CatalogueEntry> out;
+  for (std::size_t i = 0; i < arr->size(); ++i) {
+    Section s(*arr->get(i)->as_table(), parent.key_name(key) + "[" + std::to_string(i) + "]");
+    out.push_back(read(s));
+    s.finish();
+  }
+  return out;
+}
+
+void read_catalogue(Section& root, Catalogue& c) {
+  const toml::table* t = root.table("catalogue");
+  if (!t) return;
+  Section s(*t, "catalogue");
+  s.string("title", c.title);
+  read_colour(s, "cover_colour", c.cover_rgb, false);
+  auto categories = read_entries(s, "category", 1, 64, [](Section& cat) {
+    CatalogueEntry e;
+    read_label(cat, e.label);
+    read_colour(cat, "colour", e.rgb, true);
+    e.children = read_entries(cat, "sub", 0, 32, [](Section& sub) {
+      CatalogueEntry child;
+      read_label(sub, child.label);
+      read_colour(sub, "colour", child.rgb, true);
+      return child;
+    });
+    return e;
+  });
+  if (t->get("category")) c.categories = std::move(categories);
+  s.finish();
+}
+
+void read_fan(Section& root, FanSettings& f) {
+  const toml::table* t = root.table("fan");
+  if (!t) return;
+  Section s(*t, "fan");
+  s.number("pivot_x", f.pivot_x, 0, 1);
+  s.number("pivot_y", f.pivot_y, 0, 1);
+  s.number("blade_length_px", f.blade_length_px, 0, 10000, true);
+  s.number("blade_width_px", f.blade_width_px, 0, 10000, true);
+  s.number("sub_blade_length_px", f.sub_blade_length_px, 0, 10000, true);
+  s.number("sub_blade_width_px", f.sub_blade_width_px, 0, 10000, true);
+  s.number("open_angle_deg", f.open_angle_deg, 0, 360, true);
+  s.number("lock_stiffness", f.lock_stiffness, 0, 1);
+  s.number("reorient_stiffness", f.reorient_stiffness, 0, 1);
+  s.number("grid_stiffness", f.grid_stiffness, 0, 1);
+  s.integer("grid_arrival_ms", f.grid_arrival_ms, 1, 60000);
+  s.number("grid_spacing_px", f.grid_spacing_px, 0, 1000);
+  s.integer("steps_per_second", f.steps_per_second, 30, 1000);
+  s.integer("relaxation_iterations", f.relaxation_iterations, 1, 100);
+  s.number("damping", f.damping, 0, 1, false, true);
+  s.finish();
+}
+
+void read_gestures(Section& root, GestureSettings& g) {
+  const toml::table* t = root.table("gestures");
+  if (!t) return;
+  Section s(*t, "gestures");
+  s.number("touch_slop_mm", g.touch_slop_mm, 0, 100, true);
+  s.number("double_tap_distance_mm", g.double_tap_distance_mm, 0, 200, true);
+  s.integer("double_tap_interval_ms", g.double_tap_interval_ms, 1, 5000);
+  s.integer("long_press_ms", g.long_press_ms, 1, 10000);
+  s.number("flick_min_speed_mm_s", g.flick_min_speed_mm_s, 0, 100000, true);
+  s.number("flick_max_speed_mm_s", g.flick_max_speed_mm_s, 0, 100000, true);
+  if (g.flick_min_speed_mm_s >= g.flick_max_speed_mm_s) {
+    const auto key = t->get("flick_max_speed_mm_s") ? "flick_max_speed_mm_s" : "flick_min_speed_mm_s";
+    throw Fault{s.line(key), "gestures.flick_max_speed_mm_s must be greater than "
+                             "gestures.flick_min_speed_mm_s"};
+  }
+  s.finish();
+}
+
+void read_display(Section& root, DisplaySettings& d) {
+  const toml::table* t = root.table("display");
+  if (!t) return;
+  Section s(*t, "display");
+  s.integer("width", d.width, 64, 16384);
+  s.integer("height", d.height, 64, 16384);
+  s.boolean("fullscreen", d.fullscreen);
+  if (s.string("driver", d.driver)) {
+    static const std::set<std::string, std::less<>> drivers{"",       "kmsdrm",    "wayland",
+                                                            "x11",    "offscreen", "dummy"};
+    if (!drivers.count(d.driver)) {
+      throw Fault{s.line("driver"), "display.driver: expected one of \"\", \"kmsdrm\", "
+                                    "\"wayland\", \"x11\", \"offscreen\", \"dummy\", got \"" +
+                                        d.driver.substr(0, 32) + "\""};
+    }
+  }
+  s.boolean("vsync", d.vsync);
+  s.boolean("debug_overlay", d.debug_overlay);
+  s.finish();
+}
+
+void read_touch(Section& root, TouchSettings& ts) {
+  const toml::table* t = root.table("touch");
+  if (!t) return;
+  Section s(*t, "touch");
+  std::string backend;
+  if (s.string("backend", backend)) {
+    if (backend == "libinput") {
+      ts.backend = TouchBackend::libinput;
+    } else if (backend == "libevdev") {
+      ts.backend = TouchBackend::libevdev;
+    } else {
+      throw Fault{s.line("backend"), "touch.backend: expected \"libinput\" or \"libevdev\", got \"" +
+                                         backend.substr(0, 32) + "\""};
+    }
+  }
+  if (s.string("seat", ts.seat) && ts.seat.empty()) {
+    throw Fault{s.line("seat"), "touch.seat: must not be empty"};
+  }
+  if (s.string("device", ts.device) && !ts.device.empty() && ts.device[0] != '/') {
+    throw Fault{s.line("device"), "touch.device: must be an absolute path"};
+  }
+  if (ts.backend == TouchBackend::libevdev && ts.device.empty()) {
+    throw Fault{s.line("backend"), "touch.device: required when touch.backend = \"libevdev\""};
+  }
+  s.string("name_match", ts.name_match);
+  if (const toml::node* n = s.take("calibration")) {
+    const toml::array* arr = n->as_array();
+    if (!arr || arr->size() != 6) {
+      s.fail(*n, "calibration", "expected 6 numbers [a, b, c, d, e, f]");
+    }
+    std::array<double, 6> m{};
+    for (std::size_t i = 0; i < 6; ++i) {
+      const toml::node& e = *arr->get(i);
+      if (e.is_integer()) {
+        m[i] = static_cast<double>(e.as_integer()->get());
+      } else if (e.is_floating_point() && std::isfinite(e.as_floating_point()->get())) {
+        m[i] = e.as_floating_point()->get();
+      } else {
+        s.fail(*n, "calibration", "expected 6 finite numbers [a, b, c, d, e, f]");
+      }
+    }
+    // A singular matrix would map every touch onto a line or a point.
+    if (std::abs(m[0] * m[4] - m[1] * m[3]) < 1e-9) {
+      s.fail(*n, "calibration", "matrix is singular (a*e - b*d = 0)");
+    }
+    ts.calibration = m;
+  }
+  s.finish();
+}
+
+void read_control(Section& root, ControlSettings& c) {
+  const toml::table* t = root.table("control");
+  if (!t) return;
+  Section s(*t, "control");
+  if (s.string("socket", c.socket)) {
+    if (c.socket.empty() || c.socket[0] != '/') {
+      throw Fault{s.line("socket"), "control.socket: must be an absolute path"};
+    }
+    if (c.socket.size() > 107) {  // sizeof(sockaddr_un::sun_path) - 1
+      throw Fault{s.line("socket"), "control.socket: longer than 107 bytes"};
+    }
+  }
+  s.finish();
+}
+
+}  // namespace
+
+Config default_config() {
+  Config c;
+  c.catalogue = demo_catalogue();
+  return c;
+}
+
+ConfigLoad parse_config(std::string_view text, const std::string& source_name) {
+  auto located = [&](std::uint32_t line, const std::string& reason) {
+    return ConfigLoad{std::nullopt, source_name + ":" + std::to_string(line) + ": " + reason};
+  };
+  try {
+    const toml::table doc = toml::parse(text, source_name);
+    Config c = default_config();
+    Section root(doc, "");
+    read_catalogue(root, c.catalogue);
+    read_fan(root, c.fan);
+    read_gestures(root, c.gestures);
+    read_display(root, c.display);
+    read_touch(root, c.touch);
+    read_control(root, c.control);
+    root.finish();
+    return ConfigLoad{std::move(c), {}};
+  } catch (const toml::parse_error& e) {
+    return located(e.source().begin.line, std::string(e.description()));
+  } catch (const Fault& f) {
+    return located(f.line, f.reason);
+  }
+}
+
+ConfigLoad load_config(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return ConfigLoad{std::nullopt, path + ": cannot open: " + std::strerror(errno)};
+  constexpr std::size_t limit = 1 << 20;  // a fan deck's catalogue is a few KiB
+  std::string text;
+  text.resize(limit + 1);
+  in.read(text.data(), static_cast<std::streamsize>(text.size()));
+  if (in.bad()) return ConfigLoad{std::nullopt, path + ": cannot read"};
+  text.resize(static_cast<std::size_t>(in.gcount()));
+  if (text.size() > limit) return ConfigLoad{std::nullopt, path + ": larger than 1 MiB"};
+  return parse_config(text, path);
+}
+
+LiveConfig::LiveConfig(std::string path, Config initial)
+    : path_(std::move(path)), current_(std::move(initial)) {}
+
+LiveConfig::Outcome LiveConfig::reload() {
+  ConfigLoad loaded = load_config(path_);
+  if (!loaded) return Outcome{false, loaded.error};
+  current_ = std::move(*loaded.config);
+  return Outcome{true, {}};
+}
+
+int config_check_command(const std::string& path, std::ostream& out, std::ostream& err) {
+  const ConfigLoad loaded = load_config(path);
+  if (!loaded) {
+    err << loaded.error << '\n';
+    return 1;
+  }
+  out << path << ": ok\n";
+  return 0;
+}
+
+}  // namespace fandeck

@@ -1,0 +1,143 @@
+// Config: everything /etc/fandeck/fandeck.toml can set, with built-in
+// defaults. daemon/fandeck.toml documents every key; its values are the
+// defaults below, and a test keeps the two equal.
+//
+// A user's mistake in the file is reported as `path:line: reason` and never
+// replaces a configuration that was good before (see LiveConfig).
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <iosfwd>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace fandeck {
+
+// One blade of the fan: a category, or a sub-category of one.
+struct CatalogueEntry {
+  std::string label;                      // UTF-8, non-empty
+  std::array<std::uint8_t, 3> rgb{0, 0, 0};
+  std::vector<CatalogueEntry> children;   // sub-categories (categories only)
+  bool operator==(const CatalogueEntry&) const = default;
+};
+
+struct Catalogue {
+  std::string title;                      // the cover's label
+  std::array<std::uint8_t, 3> cover_rgb{0, 0, 0};
+  std::vector<CatalogueEntry> categories; // blade ids follow this order
+  bool operator==(const Catalogue&) const = default;
+};
+
+// The fan's design-time parameters, as plain numbers. The daemon maps them
+// onto the physics model's own parameter struct. Lengths are screen pixels
+// (the world unit of the fan), stiffnesses are the paper's sliders in [0, 1].
+struct FanSettings {
+  double pivot_x = 0.5;              // fan pivot, fraction of screen width
+  double pivot_y = 0.85;             // fan pivot, fraction of screen height
+  double blade_length_px = 420;
+  double blade_width_px = 84;
+  double sub_blade_length_px = 240;
+  double sub_blade_width_px = 56;
+  double open_angle_deg = 150;       // total spread of a fully open fan
+  double lock_stiffness = 0.6;       // holds blades where a two-finger lock put them
+  double reorient_stiffness = 0.3;   // turns the fan to face a reader
+  double grid_stiffness = 0.4;       // pulls blades into the grid layout
+  int grid_arrival_ms = 400;         // blades reach their grid cell by then
+  double grid_spacing_px = 24;
+  int steps_per_second = 120;        // fixed physics step
+  int relaxation_iterations = 8;
+  double damping = 0.02;             // velocity lost per step, [0, 1)
+  bool operator==(const FanSettings&) const = default;
+};
+
+// Gesture recognition thresholds (millimetres on the panel, milliseconds).
+struct GestureSettings {
+  double touch_slop_mm = 3;
+  double double_tap_distance_mm = 10;
+  int double_tap_interval_ms = 300;
+  int long_press_ms = 500;
+  double flick_min_speed_mm_s = 150;
+  double flick_max_speed_mm_s = 3000;
+  bool operator==(const GestureSettings&) const = default;
+};
+
+struct DisplaySettings {
+  int width = 1280;         // window / offscreen size; full screen uses the mode
+  int height = 800;
+  bool fullscreen = true;
+  std::string driver;       // SDL video driver; empty lets SDL choose
+  bool vsync = true;
+  bool debug_overlay = false;
+  bool operator==(const DisplaySettings&) const = default;
+};
+
+enum class TouchBackend { libinput, libevdev };
+
+struct TouchSettings {
+  TouchBackend backend = TouchBackend::libinput;
+  std::string seat = "seat0";   // libinput udev seat
+  std::string device;           // libevdev: device node (required there)
+  std::string name_match;       // pick the first touchscreen whose name contains this
+  // libinput's calibration layout [a b c; d e f]: x' = a x + b y + c, y' = d x + e y + f,
+  // in normalised coordinates. Identity = use touches as the panel reports them.
+  std::array<double, 6> calibration{1, 0, 0, 0, 1, 0};
+  bool operator==(const TouchSettings&) const = default;
+};
+
+struct ControlSettings {
+  std::string socket = "/run/fandeck/control";
+  bool operator==(const ControlSettings&) const = default;
+};
+
+struct Config {
+  Catalogue catalogue;
+  FanSettings fan;
+  GestureSettings gestures;
+  DisplaySettings display;
+  TouchSettings touch;
+  ControlSettings control;
+  bool operator==(const Config&) const = default;
+};
+
+// The built-in configuration, demo catalogue of paint colours included.
+Config default_config();
+
+// A parsed configuration, or why not: `path:line: reason` (`path: reason`
+// when no line applies, e.g. an unreadable file).
+struct ConfigLoad {
+  std::optional<Config> config;
+  std::string error;
+  explicit operator bool() const { return config.has_value(); }
+};
+
+// Keys absent from the file keep their default; unknown keys are errors.
+ConfigLoad load_config(const std::string& path);
+ConfigLoad parse_config(std::string_view text, const std::string& source_name);
+
+// The running configuration. reload() re-reads the file and swaps it in only
+// if it is valid; otherwise the old configuration stays and the error says why.
+class LiveConfig {
+ public:
+  LiveConfig(std::string path, Config initial);
+  const Config& current() const { return current_; }
+  const std::string& path() const { return path_; }
+
+  struct Outcome {
+    bool applied = false;
+    std::string error;  // set when not applied
+  };
+  Outcome reload();
+
+ private:
+  std::string path_;
+  Config current_;
+};
+
+// `fandeck config check FILE`: prints `FILE: ok` and returns 0, or the error
+// and returns 1.
+int config_check_command(const std::string& path, std::ostream& out, std::ostream& err);
+
+}  // namespace fandeck

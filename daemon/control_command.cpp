@@ -1,0 +1,87 @@
+#include "daemon/control_command.h"
+
+#include <charconv>
+#include <vector>
+
+namespace fandeck {
+namespace {
+
+std::vector<std::string_view> split_words(std::string_view line) {
+  std::vector<std::string_view> words;
+  std::size_t i = 0;
+  while (i < line.size()) {
+    while (i < line.size() && (line[i] == ' ' || line[i] == '\t')) ++i;
+    const std::size_t start = i;
+    while (i < line.size() && line[i] != ' ' && line[i] != '\t') ++i;
+    if (i > start) words.push_back(line.substr(start, i - start));
+  }
+  return words;
+}
+
+// Quoted back in an error reply: short, printable ASCII only.
+std::string shown(std::string_view word) {
+  std::string out;
+  for (char c : word.substr(0, 40)) out += (c >= 0x20 && c < 0x7f) ? c : '?';
+  if (word.size() > 40) out += "...";
+  return out;
+}
+
+}  // namespace
+
+std::variant<ControlCommand, std::string> parse_control_command(std::string_view line) {
+  if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
+  for (char c : line) {
+    if (c == '\0') return std::string("malformed command (NUL byte)");
+  }
+  const std::vector<std::string_view> w = split_words(line);
+  if (w.empty()) return std::string("empty command");
+  using Verb = ControlCommand::Verb;
+  ControlCommand cmd;
+  const std::string_view verb = w[0];
+  auto arity = [&](std::size_t n, const char* usage) -> std::string {
+    return w.size() == n + 1 ? std::string() : std::string("usage: ") + usage;
+  };
+  std::string error;
+  if (verb == "open" || verb == "close" || verb == "state" || verb == "reload" ||
+      verb == "subscribe") {
+    cmd.verb = verb == "open"    ? Verb::open
+               : verb == "close" ? Verb::close
+               : verb == "state" ? Verb::state
+               : verb == "reload" ? Verb::reload
+                                  : Verb::subscribe;
+    error = arity(0, std::string(verb).c_str());
+  } else if (verb == "lock" || verb == "grid") {
+    cmd.verb = verb == "lock" ? Verb::lock : Verb::grid;
+    const char* usage = verb == "lock" ? "lock on|off" : "grid on|off";
+    error = arity(1, usage);
+    if (error.empty()) {
+      if (w[1] == "on") {
+        cmd.on = true;
+      } else if (w[1] != "off") {
+        error = std::string("usage: ") + usage;
+      }
+    }
+  } else if (verb == "reorient") {
+    cmd.verb = Verb::reorient;
+    error = arity(1, "reorient ID");
+    if (error.empty()) {
+      const char* b = w[1].data();
+      const char* e = b + w[1].size();
+      auto [p, ec] = std::from_chars(b, e, cmd.id);
+      if (ec != std::errc() || p != e) error = "reorient: not a blade id: '" + shown(w[1]) + "'";
+    }
+  } else if (verb == "screenshot") {
+    cmd.verb = Verb::screenshot;
+    error = arity(1, "screenshot PATH");
+    if (error.empty()) {
+      cmd.path = std::string(w[1]);
+      if (cmd.path[0] != '/') error = "screenshot: PATH must be absolute";
+    }
+  } else {
+    error = "unknown command '" + shown(verb) + "'";
+  }
+  if (!error.empty()) return error;
+  return cmd;
+}
+
+}  // namespace fandeck

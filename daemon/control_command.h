@@ -1,0 +1,26 @@
+// ControlCommand: one line of the control socket protocol, parsed.
+//
+//   open | close | lock on|off | grid on|off | reorient ID | state
+//   | screenshot PATH | reload | subscribe
+//
+// Words are separated by spaces or tabs; a trailing '\r' is ignored.
+#pragma once
+
+#include <string>
+#include <string_view>
+#include <variant>
+
+namespace fandeck {
+
+struct ControlCommand {
+  enum class Verb { open, close, lock, grid, reorient, state, screenshot, reload, subscribe };
+  Verb verb = Verb::state;
+  bool on = false;      // lock, grid
+  int id = 0;           // reorient: the blade id
+  std::string path;     // screenshot: where to write the PNG
+};
+
+// The command, or a one-line reason for the error reply.
+std::variant<ControlCommand, std::string> parse_control_command(std::string_view line);
+
+}  // namespace fandeck
