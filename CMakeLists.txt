@@ -31,6 +31,7 @@ add_subdirectory(gestures)
 add_subdirectory(renderer)
 add_subdirectory(daemon)
 add_subdirectory(udev)
+include(cmake/packaging.cmake)  # install layout, unit, udev rule, CPack DEB
 
 if(FANDECK_TESTS)
   enable_testing()

@@ -392,6 +392,11 @@ void read_control(Section& root, ControlSettings& c) {
 
 }  // namespace
 
+#ifndef FANDECK_CONFIG_FILE
+#define FANDECK_CONFIG_FILE "/etc/fandeck/fandeck.toml"
+#endif
+const char* default_config_path() { return FANDECK_CONFIG_FILE; }
+
 Config default_config() {
   Config c;
   c.catalogue = demo_catalogue();

@@ -105,6 +105,10 @@ struct Config {
 // The built-in configuration, demo catalogue of paint colours included.
 Config default_config();
 
+// Where the installed configuration lives: <sysconfdir>/fandeck/fandeck.toml
+// (/etc/fandeck/fandeck.toml for a /usr install).
+const char* default_config_path();
+
 // A parsed configuration, or why not: `path:line: reason` (`path: reason`
 // when no line applies, e.g. an unreadable file).
 struct ConfigLoad {

@@ -1,1 +1,1 @@
-# The udev rule that grants the service user the touchscreens (installed by a later change).
+# The udev rule that grants the service user the touchscreens; cmake/packaging.cmake installs it.
