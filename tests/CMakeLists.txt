@@ -20,7 +20,7 @@ function(fandeck_add_test name)
 endfunction()
 
 # One folder of tests per stage, each owned with its stage.
-foreach(area physics gestures renderer daemon)
+foreach(area physics gestures renderer daemon kiosk)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt)
     add_subdirectory(${area})
   endif()

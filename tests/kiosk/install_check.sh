@@ -1,0 +1,30 @@
+#!/bin/sh
+# Installs the build into a DESTDIR and checks the file list.
+#   install_check.sh BUILD_DIR STAGE BINDIR UNITDIR SYSUSERSDIR UDEVRULESDIR SYSCONFDIR PREFIX
+set -u
+build=$1 stage=$2 bindir=$3 unitdir=$4 sysusersdir=$5 rulesdir=$6 sysconfdir=$7 prefix=$8
+fail() { echo "FAIL: $*"; exit 1; }
+
+rm -rf "$stage"
+DESTDIR="$stage" cmake --install "$build" > "$stage.log" 2>&1 || { cat "$stage.log"; fail "cmake --install"; }
+
+for f in "$bindir/fandeck" "$unitdir/fandeck.service" "$sysusersdir/fandeck.conf" \
+         "$rulesdir/70-fandeck.rules" "$sysconfdir/fandeck/fandeck.toml"; do
+  [ -f "$stage$f" ] || fail "missing $f"
+  echo "installed $f"
+done
+[ -x "$stage$bindir/fandeck" ] || fail "$bindir/fandeck is not executable"
+
+# Nothing lands outside the places a package may own.
+find "$stage" -type f | sed "s|^$stage||" | while read -r f; do
+  case $f in
+    "$prefix"/*|"$unitdir"/*|"$sysusersdir"/*|"$rulesdir"/*|"$sysconfdir"/fandeck/*) ;;
+    *) echo "FAIL: unexpected file $f"; exit 1 ;;
+  esac
+done || exit 1
+
+grep -qx "ExecStart=$bindir/fandeck run" "$stage$unitdir/fandeck.service" \
+  || fail "the installed unit does not start $bindir/fandeck"
+grep -q '@[A-Z_]*@' "$stage$unitdir/fandeck.service" && fail "unsubstituted @VAR@ in the unit"
+grep -q '^u fandeck ' "$stage$sysusersdir/fandeck.conf" || fail "sysusers file has no fandeck user"
+echo "OK"
