@@ -168,7 +168,9 @@ class Section {
     }
     if (first) {
       std::uint32_t line = first->source().begin.line;
-      if (line == 0) line = line_of(*t_.get(first->str()));
+      const toml::node& value = *t_.get(first->str());
+      if (line == 0) line = line_of(value);
+      if (value.is_table()) throw Fault{line, "unknown section [" + key_name(first->str()) + "]"};
       throw Fault{line, "unknown key '" + key_name(first->str()) + "'"};
     }
   }
@@ -225,7 +227,7 @@ std::vector<CatalogueEntry> read_entries(Section& parent, std::string_view key, 
   const toml::node* n = parent.take(key);
   if (!n) return {};
   const toml::array* arr = n->as_array();
-  if (!arr || !arr->is_array_of_tables()) {
+  if (!arr || (!arr->empty() && !arr->is_array_of_tables())) {
     parent.fail(*n, key, std::string("expected an array of tables ([[") + parent.key_name(key) +
                              "]]), got " + type_name(*n));
   }

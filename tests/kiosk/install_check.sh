@@ -27,4 +27,12 @@ grep -qx "ExecStart=$bindir/fandeck run" "$stage$unitdir/fandeck.service" \
   || fail "the installed unit does not start $bindir/fandeck"
 grep -q '@[A-Z_]*@' "$stage$unitdir/fandeck.service" && fail "unsubstituted @VAR@ in the unit"
 grep -q '^u fandeck ' "$stage$sysusersdir/fandeck.conf" || fail "sysusers file has no fandeck user"
+# The sysusers.d file parses and would create the user (in an empty root).
+if command -v systemd-sysusers >/dev/null 2>&1; then
+  mkdir -p "$stage.root/etc"
+  systemd-sysusers --root="$stage.root" --dry-run "$stage$sysusersdir/fandeck.conf" > "$stage.sysusers" 2>&1 \
+    || { cat "$stage.sysusers"; fail "systemd-sysusers rejects fandeck.conf"; }
+  grep -q "Creating user 'fandeck'" "$stage.sysusers" || { cat "$stage.sysusers"; fail "no fandeck user created"; }
+  rm -rf "$stage.root"
+fi
 echo "OK"
