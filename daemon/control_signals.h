@@ -4,8 +4,9 @@
 // trick); take() reads and clears the flags on the loop's own time.
 //
 // Unlike signalfd this needs no signal mask in every thread (SDL starts
-// threads of its own), and it coexists with SDL as long as SDL's own
-// handlers are off (SDL_HINT_NO_SIGNAL_HANDLERS=1).
+// threads of its own). Create it before SDL_Init(): SDL installs its own
+// SIGINT/SIGTERM handlers only where the handler is still SIG_DFL. (Keep
+// SDL's other handlers: on KMSDRM they restore the console keyboard.)
 #pragma once
 
 #include <signal.h>

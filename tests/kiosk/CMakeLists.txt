@@ -16,11 +16,13 @@ foreach(mode verify security)
   set_tests_properties("kiosk: systemd-analyze ${mode}" PROPERTIES SKIP_RETURN_CODE 77)
 endforeach()
 
+if(FANDECK_SYSTEMD)  # the expected list names the unit, rule and sysusers file
 add_test(NAME "kiosk: install into DESTDIR"
          COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/install_check.sh ${PROJECT_BINARY_DIR}
                  ${CMAKE_CURRENT_BINARY_DIR}/stage ${CMAKE_INSTALL_FULL_BINDIR}
                  ${FANDECK_SYSTEMD_UNIT_DIR} ${FANDECK_SYSUSERS_DIR} ${FANDECK_UDEV_RULES_DIR}
                  ${CMAKE_INSTALL_FULL_SYSCONFDIR} ${CMAKE_INSTALL_PREFIX})
+endif()
 add_test(NAME "kiosk: maintainer scripts"
          COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/maintainer_scripts_check.sh
                  ${PROJECT_BINARY_DIR}/debian ${CMAKE_CURRENT_BINARY_DIR}/maintainer)
