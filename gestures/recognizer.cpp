@@ -17,7 +17,14 @@ double wrap_angle(double a) {  // to (-pi, pi]
   return a <= -std::numbers::pi ? a + 2 * std::numbers::pi : a;
 }
 
-std::int64_t ms(std::int64_t v) { return v * 1000; }
+// Config milliseconds to microseconds, bounded (0 to ~31 years) so that a
+// wild setting cannot overflow; check() reports such settings.
+std::int64_t ms(std::int64_t v) { return std::clamp<std::int64_t>(v, 0, 1'000'000'000'000) * 1000; }
+
+// Timestamps are kept within +-2^62 us (146 000 years) so that adding a
+// timeout can never overflow, whatever a bad trace says.
+constexpr std::int64_t time_limit = std::int64_t{1} << 62;
+std::int64_t sane_time(std::int64_t t) { return std::clamp(t, -time_limit, time_limit); }
 
 }  // namespace
 
@@ -71,6 +78,7 @@ void Recognizer::reset() {
 }
 
 void Recognizer::tick(std::int64_t t_us, std::vector<Gesture>& out) {
+  t_us = sane_time(t_us);
   if (started_ && t_us < last_t_) return;  // the clock never runs backwards
   last_t_ = t_us;
   started_ = true;
@@ -80,7 +88,7 @@ void Recognizer::tick(std::int64_t t_us, std::vector<Gesture>& out) {
 void Recognizer::feed(const TouchFrame& frame, std::vector<Gesture>& out) {
   // Timestamps that go backwards (across devices, after a resync) are held
   // at the newest time seen, so durations never turn negative.
-  const std::int64_t t = started_ ? std::max(frame.t_us, last_t_) : frame.t_us;
+  const std::int64_t t = started_ ? std::max(sane_time(frame.t_us), last_t_) : sane_time(frame.t_us);
   last_t_ = t;
   started_ = true;
   expire(t, out);
@@ -479,17 +487,21 @@ void Recognizer::expire(std::int64_t t, std::vector<Gesture>& out) {
       pending_taps_.erase(p);
       continue;
     }
+    bool fired = false;
     for (Group& g : groups_) {
       if ((g.state == GroupState::touch || g.state == GroupState::second_touch) && g.bindings.long_press &&
           g.t_start + ms(config_.long_press_ms) == when) {
         transition(g, GroupEvent::long_press_timeout, when, out);
+        fired = true;
         break;
       }
       if (g.state == GroupState::two_down && g.t_second + ms(config_.hold2_ms) == when) {
         transition(g, GroupEvent::hold2_timeout, when, out);
+        fired = true;
         break;
       }
     }
+    if (!fired) return;  // cannot happen; never spin
   }
 }
 
@@ -498,6 +510,11 @@ std::optional<GroupState> Recognizer::state_of(int part) const {
   for (const Group& g : groups_)
     if (g.part == part && (!found || g.state != GroupState::done)) found = g.state;
   return found;
+}
+
+std::size_t Recognizer::contacts_on(int part) const {
+  return static_cast<std::size_t>(
+      std::count_if(tracks_.begin(), tracks_.end(), [part](const auto& kv) { return kv.second.part == part; }));
 }
 
 bool Recognizer::tap_pending(int part) const {

@@ -85,6 +85,9 @@ class Recognizer {
   std::optional<GroupState> state_of(int part) const;
   bool tap_pending(int part) const;
   std::size_t tracked_contacts() const { return tracks_.size(); }
+  // Contacts down on a part now, whatever their group decided (e.g. "the
+  // cover is held" while a blade is pulled away).
+  std::size_t contacts_on(int part) const;
 
   const RecognizerConfig& config() const { return config_; }
 

@@ -11,6 +11,8 @@
 #pragma once
 
 #include <cstdint>
+#include <string>
+#include <vector>
 
 namespace fandeck {
 
@@ -93,5 +95,9 @@ struct RecognizerConfig {
   double max_flick_mm_s = 4000;
   VelocityConfig velocity;
 };
+
+// What is wrong with a configuration, one message per setting, named as
+// the fields are ("touch_slop_mm must be > 0"); empty when it is usable.
+std::vector<std::string> check(const RecognizerConfig& config);
 
 }  // namespace fandeck

@@ -5,6 +5,7 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <limits>
 #include <numbers>
 
 #include "tests/gestures/run.h"
@@ -311,4 +312,37 @@ TEST_CASE("output does not depend on how often tick is called", "[gestures]") {
   REQUIRE(a.types() == b.types());
   CHECK(a.types() == V{"tap", "long_press"});
   for (std::size_t i = 0; i < a.all.size(); ++i) CHECK(a.all[i].t_us == b.all[i].t_us);
+}
+
+TEST_CASE("check names every unusable setting and passes the defaults", "[gestures]") {
+  CHECK(check(RecognizerConfig{}).empty());
+  RecognizerConfig bad;
+  bad.touch_slop_mm = -1;
+  bad.long_press_ms = -5;
+  bad.velocity.rest_radius_mm = NAN;
+  bad.min_flick_mm_s = 5000;
+  const auto errors = check(bad);
+  REQUIRE(errors.size() == 4);
+  CHECK(errors[0] == "touch_slop_mm must be a number > 0");
+  CHECK(errors[1] == "long_press_ms must be 0 to 3600000 ms");
+  CHECK(errors[2] == "min_flick_mm_s must not exceed max_flick_mm_s");
+  CHECK(errors[3] == "velocity.rest_radius_mm must be a number > 0");
+  // and even a wild config does not crash the recogniser
+  bad.double_tap_ms = std::numeric_limits<std::int64_t>::max();
+  Run run(bad);
+  run.feed(0, {down(1, 100, 100)});
+  run.feed(TouchFrame{std::numeric_limits<std::int64_t>::max(), {move(1, 100, 100)}});
+  run.feed(TouchFrame{std::numeric_limits<std::int64_t>::min(), {up(1, 100, 100)}});
+  run.r.tick(std::numeric_limits<std::int64_t>::max());
+  CHECK(run.r.tracked_contacts() == 0);
+}
+
+TEST_CASE("contacts_on counts the contacts down on a part", "[gestures]") {
+  Run run({}, column, {});
+  run.feed(0, {down(1, 150, 100), down(2, 160, 100), down(3, 250, 100)});
+  CHECK(run.r.contacts_on(1) == 2);
+  CHECK(run.r.contacts_on(2) == 1);
+  CHECK(run.r.contacts_on(5) == 0);
+  run.feed(10, {up(1, 150, 100), move(2, 160, 100), move(3, 250, 100)});
+  CHECK(run.r.contacts_on(1) == 1);
 }
