@@ -73,6 +73,7 @@ std::vector<Gesture> Recognizer::tick(std::int64_t t_us) {
 
 void Recognizer::reset() {
   tracks_.clear();
+  palms_.clear();
   groups_.clear();
   pending_taps_.clear();
 }
@@ -99,8 +100,15 @@ void Recognizer::feed(const TouchFrame& frame, std::vector<Gesture>& out) {
     if (!seen_.insert(c.id).second) continue;  // a duplicated id: keep the first
     auto it = tracks_.find(c.id);
     const bool tracked = it != tracks_.end();
-    if (c.palm) {  // never a gesture; a finger that turns into a palm is cancelled
+    // A palm is never a gesture, and stays ignored for the rest of its
+    // life even if the flag flickers off; a finger that becomes a palm is
+    // cancelled.
+    if (c.palm || palms_.contains(c.id)) {
       if (tracked) lift(c.id, true, t, out);
+      if (c.state == ContactState::up)
+        palms_.erase(c.id);
+      else
+        palms_.insert(c.id);
       continue;
     }
     if (c.state == ContactState::up) {
@@ -125,6 +133,7 @@ void Recognizer::feed(const TouchFrame& frame, std::vector<Gesture>& out) {
     if (!seen_.contains(id)) lost.push_back(id);
   std::sort(lost.begin(), lost.end());
   for (std::int32_t id : lost) lift(id, true, t, out);
+  std::erase_if(palms_, [this](std::int32_t id) { return !seen_.contains(id); });
 
   for (std::size_t i = 0; i < groups_.size(); ++i) {
     Group& g = groups_[i];

@@ -143,7 +143,8 @@ class Recognizer {
   std::unordered_map<std::int32_t, Track> tracks_;
   std::vector<Group> groups_;            // creation order: deterministic output order
   std::vector<PendingTap> pending_taps_;  // at most one per part
-  std::unordered_set<std::int32_t> seen_;  // ids in the current frame
+  std::unordered_set<std::int32_t> seen_;   // ids in the current frame
+  std::unordered_set<std::int32_t> palms_;  // ids seen as a palm, until they lift
   std::int64_t last_t_ = 0;
   bool started_ = false;
 };

@@ -221,10 +221,17 @@ TEST_CASE("palms are ignored: never a gesture, never a group member", "[gestures
   run.feed(50, {palm, move(1, 100, 100)});  // the palm does not make a two-finger hold
   CHECK(run.state() == GroupState::touch);
   run.feed(100, {palm, up(1, 100, 100)});
+  palm.palm = false;  // the flag flickers off: still the same palm
+  run.feed(120, {palm});
+  CHECK(run.r.tracked_contacts() == 0);
   palm.state = ContactState::up;
   run.feed(150, {palm});
-  run.tick(1000);
-  CHECK(run.types() == V{"tap"});
+  // the id is free again after its lift
+  run.feed(2000, {down(9, 500, 500)});
+  CHECK(run.r.tracked_contacts() == 1);
+  run.feed(2050, {up(9, 500, 500)});
+  run.tick(3000);
+  CHECK(run.types() == V{"tap", "tap"});
   CHECK(run.r.tracked_contacts() == 0);
 }
 
