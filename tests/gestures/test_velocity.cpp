@@ -4,6 +4,8 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <numbers>
+#include <random>
 
 #include "gestures/velocity_tracker.h"
 #include "tests/gestures/run.h"
@@ -131,3 +133,33 @@ TEST_CASE("VelocityTracker: noise around a resting finger reads as zero", "[velo
   }
 }
 
+
+TEST_CASE("a flick while the report rate drops as a second finger lands (134 -> 88 Hz)", "[velocity]") {
+  // EP0430M09 in the notes: 7.4 ms frames with one finger, 11.4 ms with more.
+  const Point v{-700, 450};
+  const auto path = flick({700, 200}, v, 0.06);
+  std::mt19937 rng(21);
+  std::normal_distribution<double> noise(0, 0.3);
+  Run run({}, [](const Contact& c) { return c.x_mm < 900 ? 0 : 1; }, {});
+  double t = 0;
+  bool second = false;
+  std::vector<Gesture> flicks;
+  for (int i = 0; t <= 300; ++i) {
+    const Point p = path(t / 1000);
+    std::vector<Contact> contacts{contact(1, i == 0 ? ContactState::down : ContactState::move, p.x + noise(rng),
+                                          p.y + noise(rng))};
+    if (t >= 150) {
+      contacts.push_back(contact(2, second ? ContactState::move : ContactState::down, 1000 + noise(rng), 500));
+      second = true;
+    }
+    run.feed(t, contacts);
+    t += second ? 11.4 : 7.4;
+  }
+  for (const Gesture& g : run.feed(t, {up(1, 0, 0), move(2, 1000, 500)}))
+    if (g.type == GestureType::flick) flicks.push_back(g);
+  REQUIRE(flicks.size() == 1);
+  const double speed = std::hypot(v.x, v.y);
+  CHECK(std::hypot(flicks[0].vx_mm_s, flicks[0].vy_mm_s) == Approx(speed).epsilon(0.05));
+  const double angle = std::atan2(flicks[0].vy_mm_s, flicks[0].vx_mm_s) - std::atan2(v.y, v.x);
+  CHECK(std::fabs(std::remainder(angle, 2 * std::numbers::pi)) < 3 * std::numbers::pi / 180);
+}
