@@ -38,6 +38,10 @@ int main(int argc, char** argv) {
   print("all", flick_figures({38, 60, 90, 125, 250}, jitters, delays, 4, 0.3, config), false);
   // Not part of the bounds: a finger still accelerating (0 to v in 150 ms)
   // at the release, where a linear fit lags and a quadratic one follows.
+  for (double rate : {38.0, 60.0, 90.0, 125.0, 250.0}) {
+    const std::string name = "accelerating_rate_" + std::to_string(static_cast<int>(rate)) + "hz";
+    print(name.c_str(), flick_figures({rate}, jitters, delays, 4, 0.3, config, 150, 0), false);
+  }
   print("accelerating_all", flick_figures({38, 60, 90, 125, 250}, jitters, delays, 4, 0.3, config, 150, 0), true);
   std::printf("}\n");
 }
