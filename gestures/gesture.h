@@ -29,7 +29,9 @@ std::string_view to_string(GestureType type);
 
 struct Gesture {
   GestureType type = GestureType::tap;
-  std::int64_t t_us = 0;        // time of the frame or tick that decided it
+  std::int64_t t_us = 0;        // when it was decided: the frame's time, or for a
+                                // timeout (long press, hold, a tap whose double-tap
+                                // window closed) the deadline itself
   std::int64_t t_start_us = 0;  // when the gesture's first contact landed
   int part = -1;                // the hit-test part the contacts landed on
   std::vector<std::int32_t> contacts;  // tracking ids, the lead first

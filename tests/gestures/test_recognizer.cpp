@@ -7,6 +7,7 @@
 #include <cmath>
 #include <limits>
 #include <numbers>
+#include <random>
 
 #include "tests/gestures/run.h"
 
@@ -352,4 +353,43 @@ TEST_CASE("contacts_on counts the contacts down on a part", "[gestures]") {
   CHECK(run.r.contacts_on(5) == 0);
   run.feed(10, {up(1, 150, 100), move(2, 160, 100), move(3, 250, 100)});
   CHECK(run.r.contacts_on(1) == 1);
+}
+
+TEST_CASE("random frames: no crash, and nothing stuck once the surface is empty", "[gestures]") {
+  std::mt19937 rng(GENERATE(1u, 2u, 3u, 4u));
+  std::uniform_int_distribution<int> id(0, 24), count(0, 14), pick(0, 9);
+  std::uniform_real_distribution<double> pos(-50, 1300), dt(-5, 40);
+  Run run({}, column, [](int part) {
+    Bindings b;
+    b.double_tap = part % 2 == 0;
+    b.hold2 = part % 3 != 0;
+    return b;
+  });
+  double t = 0;
+  for (int i = 0; i < 3000; ++i) {
+    std::vector<Contact> contacts;
+    const int n = count(rng);
+    for (int k = 0; k < n; ++k) {
+      const int r = pick(rng);
+      Contact c = contact(id(rng), r < 2 ? ContactState::down : r < 8 ? ContactState::move : ContactState::up,
+                          pos(rng), pos(rng) / 2);
+      c.palm = pick(rng) == 0;
+      c.cancelled = pick(rng) == 0;
+      if (pick(rng) == 0) c.x_mm = NAN;
+      contacts.push_back(c);
+    }
+    t += dt(rng);
+    run.feed(t, contacts);
+    if (pick(rng) == 0) run.tick(t + 5);
+  }
+  run.feed(t + 10, {});
+  run.tick(t + 10'000);
+  CHECK(run.r.tracked_contacts() == 0);
+  CHECK(run.r.next_deadline() == std::nullopt);
+  for (int part = -1; part < 14; ++part) CHECK(run.state(part) == std::nullopt);
+  for (const Gesture& g : run.all) {
+    CHECK(std::isfinite(g.x_mm));
+    CHECK(std::isfinite(g.vx_mm_s));
+    CHECK(!g.contacts.empty());
+  }
 }
