@@ -85,6 +85,9 @@ class Recognizer {
   std::optional<GroupState> state_of(int part) const;
   bool tap_pending(int part) const;
   std::size_t tracked_contacts() const { return tracks_.size(); }
+  // Contacts down on a part now, whatever their group decided (e.g. "the
+  // cover is held" while a blade is pulled away).
+  std::size_t contacts_on(int part) const;
 
   const RecognizerConfig& config() const { return config_; }
 
@@ -140,7 +143,8 @@ class Recognizer {
   std::unordered_map<std::int32_t, Track> tracks_;
   std::vector<Group> groups_;            // creation order: deterministic output order
   std::vector<PendingTap> pending_taps_;  // at most one per part
-  std::unordered_set<std::int32_t> seen_;  // ids in the current frame
+  std::unordered_set<std::int32_t> seen_;   // ids in the current frame
+  std::unordered_set<std::int32_t> palms_;  // ids seen as a palm, until they lift
   std::int64_t last_t_ = 0;
   bool started_ = false;
 };

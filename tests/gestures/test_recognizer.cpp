@@ -5,7 +5,9 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <limits>
 #include <numbers>
+#include <random>
 
 #include "tests/gestures/run.h"
 
@@ -220,10 +222,17 @@ TEST_CASE("palms are ignored: never a gesture, never a group member", "[gestures
   run.feed(50, {palm, move(1, 100, 100)});  // the palm does not make a two-finger hold
   CHECK(run.state() == GroupState::touch);
   run.feed(100, {palm, up(1, 100, 100)});
+  palm.palm = false;  // the flag flickers off: still the same palm
+  run.feed(120, {palm});
+  CHECK(run.r.tracked_contacts() == 0);
   palm.state = ContactState::up;
   run.feed(150, {palm});
-  run.tick(1000);
-  CHECK(run.types() == V{"tap"});
+  // the id is free again after its lift
+  run.feed(2000, {down(9, 500, 500)});
+  CHECK(run.r.tracked_contacts() == 1);
+  run.feed(2050, {up(9, 500, 500)});
+  run.tick(3000);
+  CHECK(run.types() == V{"tap", "tap"});
   CHECK(run.r.tracked_contacts() == 0);
 }
 
@@ -311,4 +320,76 @@ TEST_CASE("output does not depend on how often tick is called", "[gestures]") {
   REQUIRE(a.types() == b.types());
   CHECK(a.types() == V{"tap", "long_press"});
   for (std::size_t i = 0; i < a.all.size(); ++i) CHECK(a.all[i].t_us == b.all[i].t_us);
+}
+
+TEST_CASE("check names every unusable setting and passes the defaults", "[gestures]") {
+  CHECK(check(RecognizerConfig{}).empty());
+  RecognizerConfig bad;
+  bad.touch_slop_mm = -1;
+  bad.long_press_ms = -5;
+  bad.velocity.rest_radius_mm = NAN;
+  bad.min_flick_mm_s = 5000;
+  const auto errors = check(bad);
+  REQUIRE(errors.size() == 4);
+  CHECK(errors[0] == "touch_slop_mm must be a number > 0");
+  CHECK(errors[1] == "long_press_ms must be 0 to 3600000 ms");
+  CHECK(errors[2] == "min_flick_mm_s must not exceed max_flick_mm_s");
+  CHECK(errors[3] == "velocity.rest_radius_mm must be a number > 0");
+  // and even a wild config does not crash the recogniser
+  bad.double_tap_ms = std::numeric_limits<std::int64_t>::max();
+  Run run(bad);
+  run.feed(0, {down(1, 100, 100)});
+  run.feed(TouchFrame{std::numeric_limits<std::int64_t>::max(), {move(1, 100, 100)}});
+  run.feed(TouchFrame{std::numeric_limits<std::int64_t>::min(), {up(1, 100, 100)}});
+  run.r.tick(std::numeric_limits<std::int64_t>::max());
+  CHECK(run.r.tracked_contacts() == 0);
+}
+
+TEST_CASE("contacts_on counts the contacts down on a part", "[gestures]") {
+  Run run({}, column, {});
+  run.feed(0, {down(1, 150, 100), down(2, 160, 100), down(3, 250, 100)});
+  CHECK(run.r.contacts_on(1) == 2);
+  CHECK(run.r.contacts_on(2) == 1);
+  CHECK(run.r.contacts_on(5) == 0);
+  run.feed(10, {up(1, 150, 100), move(2, 160, 100), move(3, 250, 100)});
+  CHECK(run.r.contacts_on(1) == 1);
+}
+
+TEST_CASE("random frames: no crash, and nothing stuck once the surface is empty", "[gestures]") {
+  std::mt19937 rng(GENERATE(1u, 2u, 3u, 4u));
+  std::uniform_int_distribution<int> id(0, 24), count(0, 14), pick(0, 9);
+  std::uniform_real_distribution<double> pos(-50, 1300), dt(-5, 40);
+  Run run({}, column, [](int part) {
+    Bindings b;
+    b.double_tap = part % 2 == 0;
+    b.hold2 = part % 3 != 0;
+    return b;
+  });
+  double t = 0;
+  for (int i = 0; i < 3000; ++i) {
+    std::vector<Contact> contacts;
+    const int n = count(rng);
+    for (int k = 0; k < n; ++k) {
+      const int r = pick(rng);
+      Contact c = contact(id(rng), r < 2 ? ContactState::down : r < 8 ? ContactState::move : ContactState::up,
+                          pos(rng), pos(rng) / 2);
+      c.palm = pick(rng) == 0;
+      c.cancelled = pick(rng) == 0;
+      if (pick(rng) == 0) c.x_mm = NAN;
+      contacts.push_back(c);
+    }
+    t += dt(rng);
+    run.feed(t, contacts);
+    if (pick(rng) == 0) run.tick(t + 5);
+  }
+  run.feed(t + 10, {});
+  run.tick(t + 10'000);
+  CHECK(run.r.tracked_contacts() == 0);
+  CHECK(run.r.next_deadline() == std::nullopt);
+  for (int part = -1; part < 14; ++part) CHECK(run.state(part) == std::nullopt);
+  for (const Gesture& g : run.all) {
+    CHECK(std::isfinite(g.x_mm));
+    CHECK(std::isfinite(g.vx_mm_s));
+    CHECK(!g.contacts.empty());
+  }
 }
