@@ -25,6 +25,7 @@ add_library(fandeck_daemon STATIC
   gesture_json.cpp
   replay_clock.cpp
   commands_gestures.cpp
+  commands_kiosk.cpp
 )
 target_include_directories(fandeck_daemon PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(fandeck_daemon PUBLIC

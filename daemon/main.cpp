@@ -9,6 +9,7 @@ int main(int argc, char** argv) {
   int result = fandeck::exit_ok;
   fandeck::add_input_commands(app, &result);
   fandeck::add_gesture_commands(app, &result);
+  fandeck::add_kiosk_commands(app, &result);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

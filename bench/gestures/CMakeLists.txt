@@ -1,4 +1,5 @@
 add_executable(bench-gestures bench_gestures.cpp)
-target_link_libraries(bench-gestures PRIVATE fandeck_gestures)
+target_link_libraries(bench-gestures PRIVATE fandeck_gestures fandeck_daemon)
+target_compile_definitions(bench-gestures PRIVATE FANDECK_TRACES="${PROJECT_SOURCE_DIR}/tests/traces")
 add_executable(bench-gestures-velocity bench_gestures_velocity.cpp)
 target_link_libraries(bench-gestures-velocity PRIVATE fandeck_gestures)

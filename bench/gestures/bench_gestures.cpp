@@ -1,15 +1,18 @@
 // bench-gestures: frames per second through the recogniser.
 //
-// Until daemon/ decodes the traces, the stream is a synthetic session: four
-// people at a 55" table on a 120 Hz panel with 0.3 mm noise, each tapping,
-// double tapping, dragging and flicking, turning a two-finger hold and long
-// pressing on their own parts, for 120 s. To measure a trace instead, pass
-// its frames to measure_throughput() (bench/gestures/recognizer_throughput.h).
+// frames_per_s: the largest real trace (the Dell Canvas recording, decoded
+// by daemon/'s MtDecoder), the whole surface one part binding everything.
+// synthetic_frames_per_s: a busier synthetic session: four people at a 55"
+// table on a 120 Hz panel with 0.3 mm noise, each tapping, double tapping,
+// dragging and flicking, turning a two-finger hold and long pressing on
+// their own parts, for 120 s.
 #include <cmath>
 #include <cstdio>
 #include <numbers>
 
 #include "bench/gestures/recognizer_throughput.h"
+#include "daemon/mt_decoder.h"
+#include "daemon/recording.h"
 #include "tests/gestures/synthetic_touch.h"
 
 using namespace fandeck;
@@ -51,14 +54,20 @@ std::vector<TouchFrame> synthetic_session(double seconds) {
 }  // namespace
 
 int main() {
+  const std::string trace = std::string(FANDECK_TRACES) + "/evemu-devices_dell-canvas-touch_multi.evemu";
+  const Recording rec = read_recording(trace);
+  const std::vector<TouchFrame> real = decode_all(rec.device, rec.events);
+  const Throughput r = measure_throughput(real);
+
   const std::vector<TouchFrame> frames = synthetic_session(120);
   // Parts: 100 mm columns and rows, a few dozen parts like a fan's blades.
   auto hit = [](const Contact& c) { return static_cast<int>(c.x_mm / 100) * 16 + static_cast<int>(c.y_mm / 100); };
   const Throughput t = measure_throughput(frames, {}, hit);
   double contacts = 0;
   for (const TouchFrame& f : frames) contacts += static_cast<double>(f.contacts.size());
-  std::printf("{\"frames_per_s\": %.0f, \"frames\": %zu, \"contacts_per_frame\": %.2f, \"gestures\": %zu, "
-              "\"passes\": %d, \"source\": \"synthetic\"}\n",
-              t.frames_per_s, t.frames, frames.empty() ? 0.0 : contacts / static_cast<double>(frames.size()),
-              t.gestures, t.passes);
+  std::printf("{\"frames_per_s\": %.0f, \"trace\": \"%s\", \"trace_frames\": %zu, \"trace_gestures\": %zu, "
+              "\"synthetic_frames_per_s\": %.0f, \"synthetic_frames\": %zu, \"synthetic_contacts_per_frame\": %.2f, "
+              "\"synthetic_gestures\": %zu}\n",
+              r.frames_per_s, trace.substr(trace.rfind('/') + 1).c_str(), r.frames, r.gestures, t.frames_per_s,
+              t.frames, frames.empty() ? 0.0 : contacts / static_cast<double>(frames.size()), t.gestures);
 }
