@@ -12,5 +12,6 @@ enum ExitCode { exit_ok = 0, exit_failure = 1, exit_bad_input = 2 };
 void add_input_commands(CLI::App& app, int* result);    // frames, convert, devices
 void add_gesture_commands(CLI::App& app, int* result);  // gestures
 void add_kiosk_commands(CLI::App& app, int* result);    // config check, ctl
+void add_pipeline_commands(CLI::App& app, int* result); // run, replay, demo
 
 }  // namespace fandeck

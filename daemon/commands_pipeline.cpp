@@ -1,0 +1,121 @@
+// fandeck run | replay | demo: the whole pipeline.
+#include <unistd.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <iostream>
+
+#include "daemon/commands.h"
+#include "daemon/libinput_seat.h"
+#include "daemon/replay.h"
+#include "daemon/run.h"
+
+namespace fandeck {
+
+namespace {
+
+// The bundled tour: next to the sources in a build tree, under
+// <datadir>/fandeck once installed.
+std::string tour_path() {
+  for (std::string p : {std::string(FANDECK_SOURCE_DATA) + "/tour.evemu", std::string(FANDECK_INSTALLED_DATA) + "/tour.evemu"})
+    if (std::filesystem::exists(p)) return p;
+  return {};
+}
+
+bool display_available() {
+  if (const char* d = std::getenv("SDL_VIDEODRIVER")) return std::string(d) != "offscreen" && std::string(d) != "dummy";
+  return std::getenv("DISPLAY") || std::getenv("WAYLAND_DISPLAY") || std::filesystem::exists("/dev/dri/card0");
+}
+
+bool touchscreen_available() {
+  std::ostringstream out, err;
+  list_touch_devices(out, err);
+  return !out.str().empty();
+}
+
+bool load(const std::string& path, Config& into, std::ostream& err) {
+  if (path.empty()) return true;
+  ConfigLoad l = load_config(path);
+  if (!l) {
+    err << l.error << '\n';
+    return false;
+  }
+  into = *l.config;
+  return true;
+}
+
+}  // namespace
+
+void add_pipeline_commands(CLI::App& app, int* result) {
+  static RunOptions run_opt;
+  auto* r = app.add_subcommand("run", "Run the kiosk: live touch input, the fan, full screen");
+  r->add_option("--config", run_opt.config_path, "configuration file (default: /etc/fandeck/fandeck.toml if present)");
+  r->add_option("--control", run_opt.control_path, "control socket path (overrides the configuration)");
+  r->add_flag("--window", run_opt.window, "a development window instead of full screen");
+  r->add_option("--exit-after-ms", run_opt.exit_after_ms, "stop by itself after this long (tests)");
+  r->callback([result] { *result = run(run_opt, std::cerr); });
+
+  static ReplayOptions rp;
+  static std::string rp_config, rp_size;
+  auto* p = app.add_subcommand("replay", "Run the pipeline on a recording");
+  add_input_args(p, rp.input);
+  p->add_option("--config", rp_config, "configuration file (catalogue, fan, gestures, calibration)");
+  p->add_flag("--headless", rp.headless, "no window: render offscreen");
+  p->add_option("--size", rp_size, "screen size WxH in pixels (default 1920x1080)");
+  auto* speed = p->add_option("--speed", rp.speed, "replay speed (1 = real time)");
+  p->add_flag("--fast", rp.fast, "as fast as possible")->excludes(speed);
+  p->add_flag("--until-rest", rp.until_rest, "after the last event, go on until the fan is at rest");
+  p->add_option("--fps", rp.fps, "frames per simulated second for --frames-dir (default 60)");
+  p->add_option("--screenshot", rp.screenshot, "save the last frame as PNG");
+  p->add_option("--frames-dir", rp.frames_dir, "save every frame as PNG into DIR");
+  p->add_option("--dump-state", rp.dump_state, "write the fan's final state as JSON");
+  p->callback([result] {
+    if (!load(rp_config, rp.config, std::cerr)) { *result = exit_bad_input; return; }
+    if (!rp_size.empty()) {
+      double w = 0, h = 0;
+      if (!parse_size(rp_size, w, h)) {
+        std::cerr << "--size: must be WxH in pixels, got '" << rp_size << "'\n";
+        *result = exit_bad_input;
+        return;
+      }
+      rp.width = static_cast<int>(w);
+      rp.height = static_cast<int>(h);
+    }
+    *result = replay(rp, std::cout, std::cerr);
+  });
+
+  static std::string demo_out = "fandeck-demo";
+  static bool demo_headless = false;
+  auto* d = app.add_subcommand("demo", "Live with a touchscreen and a display; otherwise replay the bundled tour to PNGs");
+  d->add_option("--out", demo_out, "where the headless tour writes its pictures (default ./fandeck-demo)");
+  d->add_flag("--headless", demo_headless, "always the recorded tour, offscreen");
+  d->callback([result] {
+    if (!demo_headless && display_available() && touchscreen_available()) {
+      RunOptions live;
+      live.window = true;
+      live.control_path = "/tmp/fandeck-demo-control";
+      *result = run(live, std::cerr);
+      return;
+    }
+    ReplayOptions tour;
+    tour.input.path = tour_path();
+    if (tour.input.path.empty()) {
+      std::cerr << "fandeck demo: the bundled tour recording is missing\n";
+      *result = exit_failure;
+      return;
+    }
+    tour.headless = tour.fast = tour.until_rest = true;
+    tour.fps = 30;
+    tour.frames_dir = demo_out + "/frames";
+    tour.screenshot = demo_out + "/tour.png";
+    tour.dump_state = demo_out + "/state.json";
+    std::cerr << "fandeck demo: no touchscreen and display here; replaying " << tour.input.path << '\n';
+    std::ostringstream quiet;
+    *result = replay(tour, quiet, std::cerr);
+    if (*result == exit_ok)
+      std::cout << "fandeck demo: " << std::filesystem::absolute(tour.screenshot).string() << "\n"
+                << "fandeck demo: frames in " << std::filesystem::absolute(tour.frames_dir).string() << "\n";
+  });
+}
+
+}  // namespace fandeck

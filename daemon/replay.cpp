@@ -1,0 +1,117 @@
+#include "daemon/replay.h"
+
+#include <linux/input.h>
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <ostream>
+#include <thread>
+
+#include "daemon/commands.h"
+#include "daemon/settings.h"
+#include "daemon/snapshot_json.h"
+#include "daemon/table.h"
+#include "renderer/renderer.h"
+
+namespace fandeck {
+
+namespace {
+
+bool write_text(const std::string& path, const std::string& text, std::ostream& err) {
+  std::ofstream f(path);
+  f << text << '\n';
+  if (!f) err << path << ": cannot write\n";
+  return static_cast<bool>(f);
+}
+
+}  // namespace
+
+int replay(const ReplayOptions& o, std::ostream& out, std::ostream& err) {
+  Recording rec;
+  std::vector<TouchFrame> frames;
+  try {
+    DecoderOptions dopt;
+    rec = open_recording(o.input, dopt);
+    frames = decode_all(rec.device, rec.events, dopt);
+  } catch (const InputError& e) {
+    err << e.what() << '\n';
+    return exit_bad_input;
+  }
+  if (rec.damage) err << *rec.damage << " (replaying the events before it)\n";
+
+  Table table(table_options(o.config, o.width, o.height));
+  std::unique_ptr<Renderer> renderer;
+  const bool draws = !o.headless || !o.screenshot.empty() || !o.frames_dir.empty();
+  if (draws) {
+    RendererOptions ropt;
+    ropt.target = o.headless ? Target::offscreen : Target::window;
+    ropt.width = o.width;
+    ropt.height = o.height;
+    ropt.title = "fandeck replay: " + o.input.path;
+    std::string why;
+    renderer = Renderer::create(ropt, &why);
+    if (!renderer) {
+      err << "fandeck replay: cannot open the display: " << why << " (use --headless)\n";
+      return exit_failure;
+    }
+  }
+  if (!o.frames_dir.empty()) {
+    std::error_code ec;
+    std::filesystem::create_directories(o.frames_dir, ec);
+    if (ec) {
+      err << o.frames_dir << ": " << ec.message() << '\n';
+      return exit_failure;
+    }
+  }
+
+  // The recording's span: up to its last event, touch data or not.
+  const std::int64_t t0 = rec.events.empty() ? 0 : rec.events.front().t_us;
+  const std::int64_t t_end = rec.events.empty() ? 0 : rec.events.back().t_us;
+  const std::int64_t frame_us = 1'000'000 / std::max(1, o.fps);
+  const auto wall0 = std::chrono::steady_clock::now();
+  std::size_t next = 0, frame_no = 0;
+  table.advance_to(t0);
+  for (std::int64_t t = t0;; t += frame_us) {
+    const std::int64_t target = o.until_rest ? t : std::min(t, t_end);
+    while (next < frames.size() && frames[next].t_us <= target) table.feed(frames[next++]);
+    table.advance_to(target);
+    const bool done = target >= t_end && (!o.until_rest || table.at_rest() || target - t_end > 60'000'000);
+    if (renderer && (!o.frames_dir.empty() || !o.headless || done)) {
+      Overlay ov = table.overlay();
+      renderer->draw(table.snapshot(), o.config.display.debug_overlay ? &ov : nullptr);
+      if (!o.frames_dir.empty()) {
+        char name[32];
+        std::snprintf(name, sizeof name, "/frame-%05zu.png", frame_no);
+        std::string why;
+        if (!renderer->save_png(o.frames_dir + name, &why)) {
+          err << o.frames_dir << name << ": " << why << '\n';
+          return exit_failure;
+        }
+      }
+      if (!o.headless) renderer->present();
+      ++frame_no;
+    }
+    if (done) break;
+    if (!o.fast && o.speed > 0)
+      std::this_thread::sleep_until(wall0 + std::chrono::microseconds(static_cast<std::int64_t>((t - t0) / o.speed)));
+  }
+
+  if (!o.screenshot.empty()) {
+    std::string why;
+    if (!renderer->save_png(o.screenshot, &why)) {
+      err << o.screenshot << ": " << why << '\n';
+      return exit_failure;
+    }
+    out << o.screenshot << '\n';
+  }
+  if (!o.dump_state.empty()) {
+    FanSnapshot s = table.snapshot();
+    s.t_ms = static_cast<double>(table.now_us() - t0) / 1000.0;
+    if (!write_text(o.dump_state, to_json(s).dump(), err)) return exit_failure;
+  }
+  return rec.damage ? exit_bad_input : exit_ok;
+}
+
+}  // namespace fandeck

@@ -1,0 +1,92 @@
+#include "daemon/table.h"
+
+namespace fandeck {
+
+Table::Table(const TableOptions& options) : options_(options) {
+  fan_ = std::make_unique<Fan>(options.catalogue, options.fan, static_cast<float>(options.width),
+                               static_cast<float>(options.height));
+  binding_ = std::make_unique<Binding>(*fan_);
+  // Touches land on whatever part of the fan is under them at that moment.
+  HitTest hit = [this](const Contact& c) { return part_code(fan_->hit_test(to_screen(c.nx, c.ny))); };
+  recognizer_ = std::make_unique<Recognizer>(options.gestures, hit, bindings_of);
+}
+
+glm::vec2 Table::to_screen(double nx, double ny) const {
+  const auto& m = options_.calibration;
+  const double x = m[0] * nx + m[1] * ny + m[2], y = m[3] * nx + m[4] * ny + m[5];
+  return {static_cast<float>(x * options_.width), static_cast<float>(y * options_.height)};
+}
+
+void Table::handle(std::vector<Gesture>& gestures) {
+  const glm::vec2 screen{static_cast<float>(options_.width), static_cast<float>(options_.height)};
+  for (Gesture& g : gestures) {
+    // The recogniser works in the panel's normalised space; the fan in
+    // screen pixels: map both positions through the calibration.
+    glm::vec2 p = to_screen(g.nx, g.ny), p0 = to_screen(g.nx0, g.ny0);
+    const auto& m = options_.calibration;
+    const double vx = m[0] * g.vnx_s + m[1] * g.vny_s, vy = m[3] * g.vnx_s + m[4] * g.vny_s;
+    g.nx = p.x / screen.x;
+    g.ny = p.y / screen.y;
+    g.nx0 = p0.x / screen.x;
+    g.ny0 = p0.y / screen.y;
+    g.vnx_s = vx;
+    g.vny_s = vy;
+    binding_->apply(g, screen);
+    last_gesture_ = std::string(to_string(g.type));
+    if (on_gesture) on_gesture(g);
+  }
+  gestures.clear();
+}
+
+void Table::advance_to(std::int64_t t_us) {
+  if (!started_) {
+    started_ = true;
+    now_us_ = t_us;
+    fan_->advance_to(t_us);
+  }
+  if (t_us < now_us_) return;  // time never runs backwards
+  std::vector<Gesture> out;
+  for (int guard = 0; guard < 1000; ++guard) {
+    auto d = recognizer_->next_deadline();
+    if (!d || *d > t_us) break;
+    fan_->advance_to(*d);
+    recognizer_->tick(*d, out);
+    handle(out);
+  }
+  fan_->advance_to(t_us);
+  now_us_ = t_us;
+}
+
+void Table::feed(const TouchFrame& frame) {
+  advance_to(frame.t_us);
+  touches_.clear();
+  for (const Contact& c : frame.contacts) {
+    glm::vec2 p = to_screen(c.nx, c.ny);
+    binding_->track(c.id, p, c.state == ContactState::up);
+    if (c.state != ContactState::up && !c.palm) touches_.push_back({c.id, p});
+  }
+  std::vector<Gesture> out;
+  recognizer_->feed(frame, out);
+  handle(out);
+  binding_->frame(recognizer_->contacts_on(0));
+}
+
+bool Table::at_rest() const {
+  return touches_.empty() && recognizer_->tracked_contacts() == 0 && !recognizer_->next_deadline() &&
+         fan_->at_rest();
+}
+
+void Table::resize(int width, int height) {
+  options_.width = width;
+  options_.height = height;
+  fan_->resize(static_cast<float>(width), static_cast<float>(height));
+}
+
+Overlay Table::overlay() const {
+  Overlay o;
+  o.touches = touches_;
+  o.gesture = last_gesture_;
+  return o;
+}
+
+}  // namespace fandeck
