@@ -22,6 +22,12 @@ add_test(NAME "kiosk: install into DESTDIR"
                  ${CMAKE_CURRENT_BINARY_DIR}/stage ${CMAKE_INSTALL_FULL_BINDIR}
                  ${FANDECK_SYSTEMD_UNIT_DIR} ${FANDECK_SYSUSERS_DIR} ${FANDECK_UDEV_RULES_DIR}
                  ${CMAKE_INSTALL_FULL_SYSCONFDIR} ${CMAKE_INSTALL_PREFIX})
+add_test(NAME "kiosk: debian package"
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/package_check.sh ${PROJECT_BINARY_DIR}
+                 ${CMAKE_CURRENT_BINARY_DIR}/package ${CMAKE_INSTALL_FULL_BINDIR}
+                 ${FANDECK_SYSTEMD_UNIT_DIR} ${FANDECK_SYSUSERS_DIR} ${FANDECK_UDEV_RULES_DIR}
+                 ${FANDECK_CONFIG_FILE})
+set_tests_properties("kiosk: debian package" PROPERTIES SKIP_RETURN_CODE 77)
 endif()
 add_test(NAME "kiosk: maintainer scripts"
          COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/maintainer_scripts_check.sh
