@@ -7,6 +7,13 @@
 // an endless line, or stop reading) are dropped. The caller owns the clock:
 // every call takes `now_ms` from a monotonic clock, so timeouts follow the
 // loop's time and tests need no sleeps.
+//
+// In the main loop:
+//   std::vector<pollfd> fds = control.poll_fds();   // + the loop's own fds
+//   const int t = control.next_timeout_ms(now);      // -1: no client timeout pending
+//   poll(fds.data(), fds.size(), t < 0 ? loop_ms : std::min(loop_ms, t));
+//   control.handle_ready(fds, now_ms(), handler);    // skips fds it does not own
+//   for (each gesture) control.publish(gesture_json_line, now_ms());
 #pragma once
 
 #include <poll.h>

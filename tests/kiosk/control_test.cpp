@@ -310,7 +310,7 @@ TEST_CASE("control: a subscriber that stops reading is dropped, others keep up")
   const std::string event = R"({"gesture":"drag","pad":")" + std::string(1000, 'x') + "\"}";
   std::size_t received = 0;
   std::string buf;
-  for (int i = 0; i < 2000; ++i) {
+  for (int i = 0; i < 4000; ++i) {  // 4 MB: far more than the kernel buffers
     f.server->publish(event, f.now);
     f.pump();
     char chunk[65536];
@@ -330,20 +330,20 @@ TEST_CASE("control: a subscriber that stops reading is dropped, others keep up")
     buf.append(chunk, static_cast<std::size_t>(n));
   }
   for (std::size_t nl; (nl = buf.find('\n')) != std::string::npos; buf.erase(0, nl + 1)) ++received;
-  CHECK(received == 2000);
+  CHECK(received == 4000);
   close(slow);
   close(fast);
 }
 
 TEST_CASE("control: output that makes no progress is dropped after the write timeout") {
   ControlLimits l;
-  l.max_outbound = 8 * 1024 * 1024;  // the buffer bound is not what drops it here
+  l.max_outbound = 64 * 1024 * 1024;  // the buffer bound is not what drops it here
   l.write_stall_ms = 3000;
   Fixture f(l);
   const int stuck = connect_to(f.path);
   CHECK(f.ask(stuck, "subscribe")["ok"] == true);
   const std::string event = R"({"gesture":"hold","pad":")" + std::string(4000, 'y') + "\"}";
-  for (int i = 0; i < 400; ++i) f.server->publish(event, f.now);  // 1.6 MB: more than the kernel holds
+  for (int i = 0; i < 2000; ++i) f.server->publish(event, f.now);  // 8 MB: more than the kernel holds
   f.pump(2);
   CHECK(f.server->client_count() == 1);
   CHECK(f.server->next_timeout_ms(f.now) == 3000);
