@@ -10,8 +10,9 @@ option(FANDECK_SYSTEMD "Install the systemd unit, the sysusers.d file and the ud
 
 # System directories come from the systemd and udev pkg-config files (on
 # Debian 12: packages "systemd" and "udev"). They are cache variables so a
-# /usr/local or staged build can point them elsewhere. The fallbacks are
-# Debian 12's own values, for machines without those .pc files.
+# /usr/local or staged build can point them elsewhere (by default even a
+# /usr/local install puts them where systemd and udev look). The fallbacks
+# are Debian 12's own values, for machines without those .pc files.
 function(fandeck_system_dir var module pcvar fallback suffix doc)
   if(NOT DEFINED CACHE{${var}})
     pkg_get_variable(found ${module} ${pcvar})
