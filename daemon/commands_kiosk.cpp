@@ -18,13 +18,20 @@ void add_kiosk_commands(CLI::App& app, int* result) {
   });
 
   static std::string socket = default_config().control.socket;
-  static std::vector<std::string> words;
-  auto* ctl = app.add_subcommand("ctl", "Send a command to the running daemon's control socket");
+  auto* ctl = app.add_subcommand("ctl", "Send a command to the running daemon's control socket: open | close | "
+                                        "lock on|off | grid on|off | reorient ID | state | screenshot PATH | reload | subscribe");
   ctl->add_option("--control", socket, "control socket path");
-  ctl->add_option("CMD", words,
-                  "open | close | lock on|off | grid on|off | reorient ID | state | screenshot PATH | reload | subscribe")
-      ->required();
-  ctl->callback([result] { *result = ctl_command(socket, words, std::cout, std::cerr); });
+  // Everything after the options is the command, even "reorient -1".
+  ctl->prefix_command();
+  ctl->callback([result, ctl] {
+    std::vector<std::string> words = ctl->remaining();
+    if (words.empty()) {
+      std::cerr << "fandeck ctl: no command given\n";
+      *result = exit_failure;
+      return;
+    }
+    *result = ctl_command(socket, words, std::cout, std::cerr);
+  });
 }
 
 }  // namespace fandeck
