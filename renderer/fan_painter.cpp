@@ -119,7 +119,9 @@ void paint_label(Canvas& canvas, TextCache& text, const Style& style, const Blad
   }
   const float room = u_end - u_min;
   if (room < px) return;
-  const TextMask* m = text.get(label, px, title, static_cast<int>(room));
+  // Room rounded down to 8 px so a blade whose length changes a little keeps
+  // hitting the same cached text.
+  const TextMask* m = text.get(label, px, title, static_cast<int>(room) / 8 * 8);
   if (!m) return;
 
   const float u_centre = title ? (u_min + u_end) / 2 : u_end - m->w / 2.0f;

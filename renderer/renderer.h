@@ -4,6 +4,10 @@
 // window targets then upload the canvas to a streaming texture and present it
 // with vsync.
 //
+// Draw order (renderer/fan_painter.h): blades in snapshot order, blades[0]
+// lowest, each blade's sub-blades beneath it; the cover on top of them all;
+// the overlay over everything.
+//
 // Coordinates: snapshot units are canvas pixels (x right, y down). On a high
 // DPI window the canvas has the drawable's size, which can differ from the
 // window's size in SDL coordinates: map mouse positions with pixel_density().

@@ -131,14 +131,16 @@ TEST_CASE("renderer: labels are drawn inside their blade in a contrasting colour
 
   auto r = offscreen();
   if (r->font_path().empty()) FAIL("no DejaVuSans.ttf found: install fonts-dejavu-core");
+  for (const char* label : {"Harbour Blue", "A label far too long to fit on any blade of this fan deck"})
   for (auto colour : {kBlue, kLinen}) {
+    INFO(label);
     BladeSnapshot b = sample::blade(0, "", colour, {150, 320}, 0, 420, 80);
     r->draw(one_blade(b));
     std::vector<Rgba> plain;
     for (int y = 0; y < kH; ++y)
       for (int x = 0; x < kW; ++x) plain.push_back(r->read_pixel(x, y));
 
-    b.label = "Harbour Blue";
+    b.label = label;
     r->draw(one_blade(b));
     const Rgb text = label_colour(r->style(), Rgb{colour[0], colour[1], colour[2]});
     const BladeShape shape = *BladeShape::from(b, r->style().pivot_width_ratio);
@@ -426,4 +428,18 @@ TEST_CASE("renderer: full screen takes the display's size") {
   CHECK_FALSE(w->resize(640, 400));  // the display decides
   w->draw(sample::open_fan(w->width(), w->height()));
   CHECK(w->present());
+}
+
+TEST_CASE("renderer: offscreen needs no video driver at all; a window without one is an error") {
+  ::setenv("SDL_VIDEODRIVER", "no-such-driver", 1);
+  auto r = offscreen(320, 200);
+  r->draw(sample::open_fan(320, 200));
+  CHECK(r->read_pixel(160, 100).a == 255);
+
+  RendererOptions o;
+  o.target = Target::window;
+  o.software = true;
+  std::string error;
+  CHECK_FALSE(Renderer::create(o, &error));
+  CHECK(error.find("SDL video") != std::string::npos);
 }
