@@ -41,6 +41,8 @@ std::optional<BladeShape> BladeShape::from(const BladeSnapshot& blade, float piv
   s.radius_ = std::clamp(pivot_width_ratio, 0.02f, 1.0f) * half;
   s.inner_half_ = half - s.radius_;
   s.inner_len_ = std::max(s.length_ - s.radius_, 0.0f);
+  const float side2 = s.inner_len_ * s.inner_len_ + s.inner_half_ * s.inner_half_;
+  s.inv_side_len2_ = side2 > 0 ? 1.0f / side2 : 0.0f;
   return s;
 }
 

@@ -28,11 +28,13 @@ class BladeShape {
   float distance(glm::vec2 p) const {
     const glm::vec2 d = p - pivot_;
     const float u = glm::dot(d, axis_);
-    const float v = std::abs(glm::dot(d, normal_));
-    // Distance to the inner triangle's two half-edges (folded by symmetry).
-    const float side = segment_distance(u, v, 0, 0, inner_len_, inner_half_);
-    const float base = segment_distance(u, v, inner_len_, 0, inner_len_, inner_half_);
-    float dist = std::min(side, base);
+    const float v = std::abs(glm::dot(d, normal_));  // folded: the shape is symmetric
+    // Squared distance to the inner triangle's slanted half-edge (pivot to a
+    // base corner) and to its half-base (the flat tip), one square root.
+    const float t = std::clamp((u * inner_len_ + v * inner_half_) * inv_side_len2_, 0.0f, 1.0f);
+    const float sx = u - t * inner_len_, sy = v - t * inner_half_;
+    const float bx = u - inner_len_, by = v - std::clamp(v, 0.0f, inner_half_);
+    float dist = std::sqrt(std::min(sx * sx + sy * sy, bx * bx + by * by));
     const bool inside = u >= 0 && u <= inner_len_ && v * inner_len_ <= inner_half_ * u;
     if (inside) dist = -dist;
     return dist - radius_;
@@ -76,15 +78,6 @@ class BladeShape {
   }
 
  private:
-  static float segment_distance(float px, float py, float ax, float ay, float bx, float by) {
-    const float ex = bx - ax, ey = by - ay;
-    const float len2 = ex * ex + ey * ey;
-    float t = len2 > 0 ? ((px - ax) * ex + (py - ay) * ey) / len2 : 0.0f;
-    t = std::clamp(t, 0.0f, 1.0f);
-    const float dx = px - (ax + t * ex), dy = py - (ay + t * ey);
-    return std::sqrt(dx * dx + dy * dy);
-  }
-
   // Row y against the inner triangle's half-planes pushed out by `reach`
   // (inward when negative); covers every pixel within reach of the triangle.
   Span planes_span(int y, float reach, int w) const;
@@ -96,6 +89,7 @@ class BladeShape {
   float radius_ = 0;
   float inner_len_ = 0;   // triangle apex (pivot) to base, along the axis
   float inner_half_ = 0;  // triangle base half-height
+  float inv_side_len2_ = 0;  // 1 / |(inner_len, inner_half)|^2, 0 when degenerate
 };
 
 }  // namespace fandeck
