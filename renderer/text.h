@@ -70,8 +70,9 @@ void draw_text(Canvas& canvas, const TextMask& m, glm::vec2 origin, glm::vec2 di
     x0 = std::min(x0, k.x), x1 = std::max(x1, k.x);
     y0 = std::min(y0, k.y), y1 = std::max(y1, k.y);
   }
-  const int iy0 = std::max(0, static_cast<int>(std::floor(y0)) - 1);
-  const int iy1 = std::min(canvas.height() - 1, static_cast<int>(std::ceil(y1)) + 1);
+  if (!(x1 >= -1 && y1 >= -1 && x0 <= canvas.width() + 1 && y0 <= canvas.height() + 1)) return;  // off canvas or NaN
+  const int iy0 = static_cast<int>(std::max(0.0f, std::floor(y0) - 1));
+  const int iy1 = static_cast<int>(std::min(canvas.height() - 1.0f, std::ceil(y1) + 1));
   const float bx0 = std::max(0.0f, std::floor(x0) - 1);
   const float bx1 = std::min(canvas.width() - 1.0f, std::ceil(x1) + 1);
   for (int y = iy0; y <= iy1; ++y) {
@@ -91,6 +92,7 @@ void draw_text(Canvas& canvas, const TextMask& m, glm::vec2 origin, glm::vec2 di
     };
     clip(dir, -0.5f, m.w + 0.5f);
     clip(down, -0.5f, m.h + 0.5f);
+    if (!(lo <= hi)) continue;
     for (int x = static_cast<int>(lo); x <= static_cast<int>(hi); ++x) {
       const glm::vec2 p{x + 0.5f, y + 0.5f};
       const glm::vec2 q = p - origin;

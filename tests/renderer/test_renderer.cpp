@@ -337,6 +337,7 @@ TEST_CASE("renderer: bad snapshots and overlays are drawn around, never crash") 
   Overlay o;
   o.touches.push_back({1, {nan, nan}});
   o.touches.push_back({2, {-1e9f, 1e9f}});
+  o.touches.push_back({3, {1e30f, -1e30f}});
   for (int i = 0; i < 1000; ++i) o.touches.push_back({i, {10.0f * (i % 80), 500}});
   o.gesture = std::string(10000, 'g');
   o.fps = nan, o.latency_ms = inf;
