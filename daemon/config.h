@@ -14,6 +14,8 @@
 #include <string_view>
 #include <vector>
 
+#include "gestures/recognizer_config.h"
+
 namespace fandeck {
 
 // One blade of the fan: a category, or a sub-category of one.
@@ -55,12 +57,13 @@ struct FanSettings {
 
 // Gesture recognition thresholds (millimetres on the panel, milliseconds).
 struct GestureSettings {
-  double touch_slop_mm = 3;
-  double double_tap_distance_mm = 10;
-  int double_tap_interval_ms = 300;
-  int long_press_ms = 500;
-  double flick_min_speed_mm_s = 150;
-  double flick_max_speed_mm_s = 3000;
+  // Defaults are the recogniser's own (justified in gestures/recognizer_config.h).
+  double touch_slop_mm = RecognizerConfig{}.touch_slop_mm;
+  double double_tap_distance_mm = RecognizerConfig{}.double_tap_slop_mm;
+  int double_tap_interval_ms = static_cast<int>(RecognizerConfig{}.double_tap_ms);
+  int long_press_ms = static_cast<int>(RecognizerConfig{}.long_press_ms);
+  double flick_min_speed_mm_s = RecognizerConfig{}.min_flick_mm_s;
+  double flick_max_speed_mm_s = RecognizerConfig{}.max_flick_mm_s;
   bool operator==(const GestureSettings&) const = default;
 };
 
