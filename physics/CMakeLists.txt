@@ -1,5 +1,11 @@
 # The UI physics engine and the fan deck on it. GLM and the standard library only.
 find_package(glm REQUIRED)
-add_library(fandeck_physics INTERFACE)
-target_include_directories(fandeck_physics INTERFACE ${PROJECT_SOURCE_DIR})
-target_link_libraries(fandeck_physics INTERFACE glm::glm)
+add_library(fandeck_physics STATIC
+  stiffness.cpp
+  world.cpp
+  magic.cpp
+)
+target_include_directories(fandeck_physics PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(fandeck_physics PUBLIC glm::glm)
+# Bit-identical replays: no fused multiply-add contraction, no fast-math.
+target_compile_options(fandeck_physics PRIVATE -ffp-contract=off)

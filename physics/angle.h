@@ -1,0 +1,46 @@
+// Angles without surprises: differences are always wrapped into (-pi, pi], so
+// 10 degrees and 350 degrees are 20 degrees apart, never 340.
+#pragma once
+
+#include <cmath>
+
+#include <glm/vec2.hpp>
+
+namespace fandeck {
+
+inline constexpr float kPi = 3.14159265358979323846f;
+inline constexpr float kTwoPi = 2 * kPi;
+
+// a - b wrapped into (-pi, pi].
+inline float wrapped_difference(float a, float b) {
+  float d = std::remainder(a - b, kTwoPi);  // [-pi, pi]
+  if (d <= -kPi) d += kTwoPi;
+  return d;
+}
+
+inline float wrap_angle(float a) { return wrapped_difference(a, 0.0f); }
+
+// Direction of v, radians, 0 = +x; positive is clockwise on a y-down screen.
+inline float direction_angle(glm::vec2 v) { return std::atan2(v.y, v.x); }
+
+inline glm::vec2 unit_at(float angle) { return {std::cos(angle), std::sin(angle)}; }
+
+inline float cross(glm::vec2 a, glm::vec2 b) { return a.x * b.y - a.y * b.x; }
+
+// Perpendicular: the direction in which the angle of v grows.
+inline glm::vec2 perp(glm::vec2 v) { return {-v.y, v.x}; }
+
+// A monotone stand-in for the angle whose sine and cosine are (s, c), range
+// (-3, 3]: sin for |angle| <= 90 degrees, then 2 - cos. The solver compares and
+// corrects with it so its inner loop needs no trigonometry; it never
+// overestimates an angle change, so corrections never overshoot.
+inline float pseudo_angle(float s, float c) {
+  if (c >= 0) return s;
+  return s >= 0 ? 2 - c : c - 2;
+}
+
+inline float pseudo_of(float angle) {
+  return pseudo_angle(std::sin(angle), std::cos(angle));
+}
+
+}  // namespace fandeck

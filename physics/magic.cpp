@@ -1,0 +1,133 @@
+#include "physics/magic.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include <glm/geometric.hpp>
+
+#include "physics/angle.h"
+
+namespace fandeck {
+
+namespace {
+bool finite(glm::vec2 v) { return std::isfinite(v.x) && std::isfinite(v.y); }
+}  // namespace
+
+ConstraintId add_grip(World& w, Stiffness s, int condition) {
+  if (w.particle_count() == 0) return {};
+  Grab g;
+  g.head.enabled = false;
+  return w.add(g, s, condition);
+}
+
+bool grip(World& w, ConstraintId slot, int a, int b, glm::vec2 touch, glm::vec2 finger) {
+  if (slot.kind != ConstraintKind::grab || !w.valid(slot) || !w.valid_particle(a) ||
+      !w.valid_particle(b) || !finite(touch) || !finite(finger))
+    return false;
+  Grab& g = w.get<Grab>(slot);
+  g.a = a;
+  g.b = b;
+  g.t = 0;
+  g.offset = 0;
+  const glm::vec2 d = w.x(b) - w.x(a);
+  const float l2 = glm::dot(d, d);
+  if (a != b && l2 > 1e-12f) {
+    g.t = std::clamp(glm::dot(touch - w.x(a), d) / l2, 0.0f, 1.0f);
+    g.offset = cross(d, touch - w.x(a)) / std::sqrt(l2);
+  }
+  // A grip at a pinned point cannot move anything: slide to where it can.
+  if (w.inverse_mass(a) == 0 && a != b) g.t = std::max(g.t, 0.05f);
+  g.target = finger;
+  g.head.enabled = true;
+  return true;
+}
+
+void move_grip(World& w, ConstraintId slot, glm::vec2 finger) {
+  if (slot.kind != ConstraintKind::grab || !w.valid(slot) || !finite(finger)) return;
+  w.get<Grab>(slot).target = finger;
+}
+
+glm::vec2 gripped_point(const World& w, ConstraintId slot) {
+  if (slot.kind != ConstraintKind::grab || !w.valid(slot)) return {0, 0};
+  const Grab& g = w.get<Grab>(slot);
+  glm::vec2 m = (1 - g.t) * w.x(g.a) + g.t * w.x(g.b);
+  const glm::vec2 d = w.x(g.b) - w.x(g.a);
+  const float l2 = glm::dot(d, d);
+  if (g.offset != 0 && l2 > 1e-12f) m += (g.offset / std::sqrt(l2)) * perp(d);
+  return m;
+}
+
+void release_grip(World& w, ConstraintId slot, glm::vec2 velocity) {
+  if (slot.kind != ConstraintKind::grab || !w.valid(slot)) return;
+  Grab& g = w.get<Grab>(slot);
+  if (!g.head.enabled) return;
+  g.head.enabled = false;
+  if (!finite(velocity)) return;
+  const float t = g.t, s = 1 - t;
+  const float wa = w.inverse_mass(g.a), wb = g.b != g.a ? w.inverse_mass(g.b) : 0;
+  const float W = wa * s * s + wb * t * t;
+  if (!(W > 1e-12f)) return;
+  const glm::vec2 va = w.velocity(g.a), vb = w.velocity(g.b);
+  const glm::vec2 dv = (velocity - (s * va + t * vb)) / W;  // same weights as the grip
+  w.set_velocity(g.a, va + (wa * s) * dv);
+  if (g.b != g.a) w.set_velocity(g.b, vb + (wb * t) * dv);
+}
+
+Flight add_flight(World& w, int body) {
+  if (body < 0 || body >= w.body_count()) return {};
+  const Body& B = w.body(body);
+  Flight f{body, {}};
+  for (int k = 0; k < B.count; ++k) {
+    Telekinesis t;
+    t.p = B.first + k;
+    t.goal = w.x(t.p);
+    t.head.enabled = false;
+    const ConstraintId id = w.add(t);
+    if (k == 0) f.first = id;
+  }
+  return f;
+}
+
+void fly_body(World& w, const Flight& f, Pose goal, double duration_s) {
+  if (f.body < 0 || !w.valid(f.first)) return;
+  for (int k = 0; k < w.body(f.body).count; ++k)
+    w.fly({ConstraintKind::telekinesis, f.first.index + k}, w.posed(f.body, k, goal), duration_s);
+}
+
+void land(World& w, const Flight& f) {
+  if (f.body < 0 || !w.valid(f.first)) return;
+  for (int k = 0; k < w.body(f.body).count; ++k)
+    w.enable({ConstraintKind::telekinesis, f.first.index + k}, false);
+}
+
+bool flying(World& w, const Flight& f) {
+  return f.body >= 0 && w.valid(f.first) && w.enabled(f.first);
+}
+
+bool arrived(World& w, const Flight& f) {
+  return flying(w, f) && w.time() >= w.get<Telekinesis>(f.first).t1;
+}
+
+ShotVerdict judge_shot(glm::vec2 from, glm::vec2 velocity, glm::vec2 dock, float damping_per_s,
+                       const AimCone& cone) {
+  ShotVerdict v;
+  if (!finite(from) || !finite(velocity) || !finite(dock)) return v;
+  const float speed = glm::length(velocity);
+  const glm::vec2 to = dock - from;
+  const float dist = glm::length(to);
+  v.glide_px = damping_per_s > 0 ? speed / damping_per_s : 1e9f;
+  v.rest_point = speed > 0 ? from + velocity * (std::min(v.glide_px, 1e6f) / speed) : from;
+  if (speed <= 0 || dist <= 0) {
+    v.aim_error = 0;
+    v.capture = dist <= 0;
+    v.arrive_s = 0.2;
+    return v;
+  }
+  v.aim_error = std::fabs(wrapped_difference(direction_angle(velocity), direction_angle(to)));
+  v.capture = speed >= cone.min_speed && v.aim_error <= cone.half_angle &&
+              v.glide_px >= cone.reach * dist;
+  v.arrive_s = std::clamp(1.2 * dist / speed, 0.15, 0.8);
+  return v;
+}
+
+}  // namespace fandeck

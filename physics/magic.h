@@ -1,0 +1,62 @@
+// Magic primitives on top of World's constraints: a finger's grip (super
+// strength grab and release with velocity), body telekinesis (fly a whole
+// body to a pose by a deadline) and the lucky shot (decide at release, from
+// the predicted trajectory, whether a toss docks; then draw it in).
+#pragma once
+
+#include <glm/vec2.hpp>
+
+#include "physics/world.h"
+
+namespace fandeck {
+
+// --- grip: one reusable Grab slot per finger -------------------------------
+// The paper's super strength: a per-iteration lerp of 0.95 solved where the
+// slot sits (create it after the body's own constraints, so it has the last
+// word while they still act).
+inline Stiffness grip_strength() { return Stiffness::lerp(0.95f); }
+
+ConstraintId add_grip(World& w, Stiffness s = grip_strength(), int condition = -1);
+// Grip segment a->b (a pivot and a tip; a == b for a single particle) at the
+// touch point (projected onto the segment, the normal offset kept), and
+// start following `finger`. False (and nothing gripped) on bad input.
+bool grip(World& w, ConstraintId slot, int a, int b, glm::vec2 touch, glm::vec2 finger);
+void move_grip(World& w, ConstraintId slot, glm::vec2 finger);
+// Let go; the gripped point leaves with `velocity` (px/s), set through the
+// previous positions of the gripped particles (mass-weighted).
+void release_grip(World& w, ConstraintId slot, glm::vec2 velocity);
+// Where the gripped point is now (px).
+glm::vec2 gripped_point(const World& w, ConstraintId slot);
+
+// --- telekinesis for a whole body -------------------------------------------
+struct Flight {
+  int body = -1;
+  ConstraintId first;  // one Telekinesis per particle, consecutive
+};
+Flight add_flight(World& w, int body);
+void fly_body(World& w, const Flight& f, Pose goal, double duration_s);
+void land(World& w, const Flight& f);  // stop holding the body
+bool flying(World& w, const Flight& f);
+bool arrived(World& w, const Flight& f);  // enabled and past its deadline
+
+// --- lucky shot ----------------------------------------------------------------
+struct AimCone {
+  float half_angle = 0.35f;  // rad: aim error still captured (20 degrees)
+  float min_speed = 250;     // px/s: slower releases are not throws
+  float reach = 0.3f;        // the natural glide must cover this share of the way
+};
+
+struct ShotVerdict {
+  bool capture = false;
+  float aim_error = 0;       // rad between the throw and the dock direction
+  float glide_px = 0;        // how far the body would glide on its own
+  glm::vec2 rest_point{0, 0};  // where it would stop without magic
+  double arrive_s = 0;       // suggested time to draw it in
+};
+
+// From the release position and velocity and the world's damping, predict the
+// glide (exponential decay: |v| / damping; no damping = unbounded) and decide.
+ShotVerdict judge_shot(glm::vec2 from, glm::vec2 velocity, glm::vec2 dock, float damping_per_s,
+                       const AimCone& cone = {});
+
+}  // namespace fandeck

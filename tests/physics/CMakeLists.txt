@@ -1,0 +1,3 @@
+fandeck_add_test(test-physics
+  SOURCES test_world.cpp test_stiffness.cpp test_magic.cpp test_safety.cpp test_determinism.cpp
+  LIBS fandeck_physics)
