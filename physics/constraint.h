@@ -63,6 +63,11 @@ struct AngleRange {
   float lo = 0, hi = 0;
   std::int32_t scalar = -1;
   float lo_per_scalar = 0, hi_per_scalar = 0;
+  // Shock propagation (Guendelman et al. 2003): the segment met first in the
+  // current sweep direction is treated as immovable, so a push travels down a
+  // whole chain of ordered blades in one sweep instead of fading by half per
+  // link; alternate sweeps (odd iterations) carry pushes the other way.
+  bool shock = false;
   // Derived by World::refresh(): mid-range direction and half-width, so the
   // solver tests containment with products only, and the bounds' directions
   // to measure a violation from the nearer bound.

@@ -38,6 +38,33 @@ inline void sweep(std::int32_t b, std::int32_t e, bool reverse, F&& f) {
     for (std::int32_t i = b; i < e; ++i) f(i);
 }
 
+// As sweep(), skipping dormant records by their bit, 64 at a time when a
+// whole word rests.
+template <class F>
+inline void sweep_awake(std::int32_t b, std::int32_t e, bool reverse, const std::uint64_t* bits, F&& f) {
+  if (!reverse) {
+    for (std::int32_t i = b; i < e;) {
+      const std::uint64_t word = bits[i >> 6];
+      if ((i & 63) == 0 && word == ~std::uint64_t(0) && i + 64 <= e) {
+        i += 64;
+        continue;
+      }
+      if (!((word >> (i & 63)) & 1)) f(i);
+      ++i;
+    }
+  } else {
+    for (std::int32_t i = e - 1; i >= b;) {
+      const std::uint64_t word = bits[i >> 6];
+      if ((i & 63) == 63 && word == ~std::uint64_t(0) && i - 63 >= b) {
+        i -= 64;
+        continue;
+      }
+      if (!((word >> (i & 63)) & 1)) f(i);
+      --i;
+    }
+  }
+}
+
 }  // namespace
 
 // --- validation of records -------------------------------------------------
@@ -98,6 +125,12 @@ void World::configure(const WorldConfig& c) {
   if (!finite(config_.limit) || config_.limit <= 0) config_.limit = 1e6f;
   if (!finite(config_.slop) || config_.slop < 0) config_.slop = 0;
   config_.max_catch_up_steps = std::max<std::int64_t>(config_.max_catch_up_steps, 1);
+  if (!finite(config_.sleep_speed) || config_.sleep_speed < 0) config_.sleep_speed = 0;
+  if (!finite(config_.sleep_time) || config_.sleep_time < 0) config_.sleep_time = 0;
+  calm_needed_ = static_cast<std::uint16_t>(
+      std::clamp(std::ceil(config_.sleep_time / substep()), 1.0, 65000.0));
+  decay_ = std::exp(-config_.damping_per_s * static_cast<float>(substep()));
+  for (int i = 0; i < particle_count(); ++i) wake(i);
   for (std::size_t i = 0; i < stiff_.size(); ++i)
     coeffs_[i] = coefficients(stiff_[i], substep(), config_.iterations);
 }
@@ -118,11 +151,106 @@ int World::add_particle(glm::vec2 x, float inverse_mass) {
   xp_.push_back(x);
   rest_.push_back({0, 0});
   w_.push_back(inverse_mass);
+  x_end_.push_back(x);
+  calm_.push_back(0);
+  asleep_.push_back(0);
   return particle_count() - 1;
 }
 
+void World::wake(int i) {
+  // A pinned particle only matters when moved, and integrate() notices that.
+  if (!valid_particle(i) || w_[i] == 0) return;
+  calm_[i] = 0;
+  if (asleep_[i]) rouse(i);
+}
+
+void World::rouse(int i) {
+  asleep_[i] = 0;
+  calm_[i] = 0;
+  if (adj_dirty_) return;  // the rebuild clears every dormant bit anyway
+  for (std::uint32_t k = adj_start_[i]; k < adj_start_[i + 1]; ++k) {
+    const std::uint32_t kind = adj_[k] >> 28, index = adj_[k] & 0x0fffffffu;
+    std::uint64_t& word = dormant_[kind][index >> 6];
+    const std::uint64_t bit = std::uint64_t(1) << (index & 63);
+    if (!(word & bit)) continue;
+    word &= ~bit;
+    ConstraintHead& h = kind == 0   ? distance_[index].head
+                        : kind == 1 ? pivot_[index].head
+                        : kind == 2 ? angle_[index].head
+                                    : bounds_[index].head;
+    h.lambda = h.lambda_y = 0;  // it missed this substep's start
+  }
+}
+
+void World::rouse_all() {
+  std::fill(asleep_.begin(), asleep_.end(), 0);
+  std::fill(calm_.begin(), calm_.end(), 0);
+  for (auto& d : dormant_) std::fill(d.begin(), d.end(), 0);
+}
+
+void World::rebuild_adjacency() {
+  const std::size_t n = x_.size();
+  adj_start_.assign(n + 1, 0);
+  auto each = [&](auto&& visit) {
+    for (std::size_t i = 0; i < distance_.size(); ++i)
+      visit(0u, i, distance_[i].a), visit(0u, i, distance_[i].b);
+    for (std::size_t i = 0; i < pivot_.size(); ++i)
+      visit(1u, i, pivot_[i].p), visit(1u, i, pivot_[i].a), visit(1u, i, pivot_[i].b);
+    for (std::size_t i = 0; i < angle_.size(); ++i) {
+      visit(2u, i, angle_[i].p), visit(2u, i, angle_[i].q);
+      visit(2u, i, angle_[i].r0), visit(2u, i, angle_[i].r1);
+    }
+    for (std::size_t i = 0; i < bounds_.size(); ++i) visit(3u, i, bounds_[i].p);
+  };
+  each([&](std::uint32_t, std::size_t, std::int32_t p) {
+    if (p >= 0 && static_cast<std::size_t>(p) < n) ++adj_start_[p + 1];
+  });
+  for (std::size_t i = 0; i < n; ++i) adj_start_[i + 1] += adj_start_[i];
+  adj_.assign(adj_start_[n], 0);
+  std::vector<std::uint32_t> fill(adj_start_.begin(), adj_start_.end() - 1);
+  each([&](std::uint32_t kind, std::size_t i, std::int32_t p) {
+    if (p >= 0 && static_cast<std::size_t>(p) < n)
+      adj_[fill[p]++] = kind << 28 | static_cast<std::uint32_t>(i);
+  });
+  dormant_[0].assign((distance_.size() + 63) / 64, 0);
+  dormant_[1].assign((pivot_.size() + 63) / 64, 0);
+  dormant_[2].assign((angle_.size() + 63) / 64, 0);
+  dormant_[3].assign((bounds_.size() + 63) / 64, 0);
+  adj_dirty_ = false;
+}
+
+bool World::at_rest() const {
+  for (std::size_t i = 0; i < x_.size(); ++i)
+    if (w_[i] > 0 && !asleep_[i]) return false;
+  for (std::size_t i = 0; i < s_.size(); ++i)
+    if (sw_[i] > 0 && s_[i] != sp_[i]) return false;
+  return true;
+}
+
+void World::enable(ConstraintId id, bool on) {
+  if (!valid(id)) return;
+  head(id).enabled = on;
+  wake_constraint(id);
+}
+
+void World::wake_constraint(ConstraintId id) {
+  if (!valid(id)) return;
+  switch (id.kind) {
+    case ConstraintKind::distance: wake_record(distance_[id.index]); break;
+    case ConstraintKind::pivot: wake_record(pivot_[id.index]); break;
+    case ConstraintKind::angle_range: wake_record(angle_[id.index]); break;
+    case ConstraintKind::bounds: wake_record(bounds_[id.index]); break;
+    case ConstraintKind::point_goal: wake_record(point_[id.index]); break;
+    case ConstraintKind::centre_goal: wake_record(centre_[id.index]); break;
+    case ConstraintKind::shape_match: wake_record(shape_[id.index]); break;
+    case ConstraintKind::grab: wake_record(grab_[id.index]); break;
+    case ConstraintKind::telekinesis: wake_record(tele_[id.index]); break;
+    default: break;
+  }
+}
+
 void World::set_inverse_mass(int i, float w) {
-  if (valid_particle(i) && finite(w) && w >= 0) w_[i] = w;
+  if (valid_particle(i) && finite(w) && w >= 0) w_[i] = w, wake(i);
 }
 
 glm::vec2 World::velocity(int i) const {
@@ -135,6 +263,7 @@ void World::set_velocity(int i, glm::vec2 v) {
   const float len = glm::length(v);
   if (len > vmax) v *= vmax / len;
   xp_[i] = x_[i] - v * static_cast<float>(substep());
+  wake(i);
 }
 
 void World::teleport(int i, glm::vec2 to) {
@@ -142,6 +271,7 @@ void World::teleport(int i, glm::vec2 to) {
   to = glm::clamp(to, glm::vec2(-config_.limit), glm::vec2(config_.limit));
   xp_[i] += to - x_[i];
   x_[i] = to;
+  wake(i);
 }
 
 int World::add_body(std::span<const glm::vec2> xs, std::span<const float> ws) {
@@ -279,6 +409,7 @@ ConstraintHead& World::head(ConstraintId id) {
 void World::set_stiffness(ConstraintId id, Stiffness s) {
   if (!valid(id)) return;
   head(id).stiffness = static_cast<std::uint16_t>(stiffness_index(s));
+  wake_constraint(id);
 }
 
 void World::derive(AngleRange& c) const {
@@ -297,9 +428,10 @@ void World::derive(AngleRange& c) const {
 }
 
 void World::refresh(ConstraintId id) {
-  if (id.kind == ConstraintKind::angle_range && id.index >= 0 &&
-      id.index < static_cast<int>(angle_.size()))
+  if (id.kind == ConstraintKind::angle_range && valid(id)) {
     derive(angle_[id.index]);
+    wake_record(angle_[id.index]);
+  }
 }
 
 int World::constraint_count() const {
@@ -354,7 +486,8 @@ void World::step() {
   const double t = time();
   for (int k = 0; k < config_.substeps; ++k) substep_once(t + k * h);
   ++steps_;
-  clock_us_ = std::max(clock_us_, steps_ * 1000000 / config_.step_hz);
+  const std::int64_t hz = config_.step_hz;
+  clock_us_ = std::max(clock_us_, (steps_ / hz) * 1000000 + (steps_ % hz) * 1000000 / hz);
 }
 
 std::int64_t World::advance_to_us(std::int64_t t_us) {
@@ -380,6 +513,7 @@ std::int64_t World::advance_us(std::int64_t dt_us) {
 }
 
 void World::substep_once(double t_start) {
+  if (adj_dirty_) rebuild_adjacency();
   const double h = substep();
   const double t_end = t_start + h;
   for (auto it = morphs_.begin(); it != morphs_.end();) {
@@ -389,23 +523,36 @@ void World::substep_once(double t_start) {
       distance_[it->id.index].rest = v;
     else
       shape_[it->id.index].scale = v;
+    wake_constraint(it->id);
     it = u >= 1 ? morphs_.erase(it) : it + 1;
   }
   integrate(static_cast<float>(h));
-  for (std::size_t c = 0; c < conds_.size(); ++c) cond_val_[c] = conds_[c](*this) ? 1 : 0;
+  bool changed = false;
+  for (std::size_t c = 0; c < conds_.size(); ++c) {
+    const std::uint8_t v = conds_[c](*this) ? 1 : 0;
+    changed |= v != cond_val_[c];
+    cond_val_[c] = v;
+  }
+  if (changed) rouse_all();  // constraints came or went: nothing rests on the old set
   for (int it = 0; it < config_.iterations; ++it) {
     const bool reverse = config_.symmetric && (it & 1);
-    for (const Run& r : runs_) solve_run(r, it == 0, reverse && r.end - r.begin > 1, t_start, t_end);
+    for (const Run& r : runs_)
+      solve_run(r, it == 0, reverse && r.end - r.begin > 1, (it & 1) != 0, t_start, t_end);
   }
   sanitize(static_cast<float>(h));
 }
 
 void World::integrate(float h) {
-  const float decay = std::exp(-config_.damping_per_s * h);
+  const float decay = decay_;
   const glm::vec2 g = config_.gravity * (h * h);
+  const bool sleep = config_.sleep;
   const std::size_t n = x_.size();
   for (std::size_t i = 0; i < n; ++i) {
     const glm::vec2 x = x_[i];
+    if (asleep_[i]) {
+      if (sleep && x == x_end_[i] && xp_[i] == x) continue;  // untouched: stays frozen
+      rouse(i);  // written from outside
+    }
     if (w_[i] == 0) {
       xp_[i] = x;
       continue;
@@ -427,7 +574,9 @@ void World::integrate(float h) {
 void World::sanitize(float h) {
   const float vmax = config_.max_speed * h;
   const float lim = config_.limit;
+  const float eps = config_.sleep_speed * h, eps2 = eps * eps;
   for (std::size_t i = 0; i < x_.size(); ++i) {
+    if (asleep_[i]) continue;  // nothing moved it (a move would have roused it)
     glm::vec2 x = x_[i], xp = xp_[i];
     if (!finite(xp)) xp = finite(x) ? x : glm::vec2{0, 0};
     if (!finite(x)) x = xp;
@@ -435,8 +584,19 @@ void World::sanitize(float h) {
     const glm::vec2 d = x - xp;
     const float d2 = d.x * d.x + d.y * d.y;
     if (!(d2 <= vmax * vmax)) xp = x - d * (vmax / std::sqrt(d2));
+    if (d2 <= eps2) {
+      if (calm_[i] < calm_needed_) ++calm_[i];
+      if (calm_[i] == calm_needed_ && config_.sleep && !asleep_[i]) {
+        asleep_[i] = 1;
+        xp = x;  // frozen exactly: no creeping drift
+      }
+    } else {
+      calm_[i] = 0;
+      asleep_[i] = 0;
+    }
     x_[i] = x;
     xp_[i] = xp;
+    x_end_[i] = x;
   }
   for (std::size_t i = 0; i < s_.size(); ++i) {
     if (!finite(sp_[i])) sp_[i] = finite(s_[i]) ? s_[i] : 0;
@@ -449,7 +609,7 @@ void World::sanitize(float h) {
 
 // --- the kernels ---------------------------------------------------------------
 
-void World::solve_run(const Run& r, bool first, bool reverse, double t_start, double t_end) {
+void World::solve_run(const Run& r, bool first, bool reverse, bool odd, double t_start, double t_end) {
   glm::vec2* const x = x_.data();
   const glm::vec2* const xp = xp_.data();
   const float* const w = w_.data();
@@ -460,12 +620,20 @@ void World::solve_run(const Run& r, bool first, bool reverse, double t_start, do
     return h.enabled && (h.condition < 0 || cv[h.condition]);
   };
   const float slop = config_.slop;
+  std::uint8_t* const sl = asleep_.data();  // read: skip resting; write 0: moved
+  auto moved = [this, sl, w](std::int32_t i) {  // pinned particles did not move
+    if (w[i] > 0 && sl[i]) rouse(i);
+  };
+  auto rest = [](std::vector<std::uint64_t>& bits, std::int32_t i) {
+    bits[i >> 6] |= std::uint64_t(1) << (i & 63);
+  };
 
   switch (r.kind) {
     case ConstraintKind::distance:
-      sweep(r.begin, r.end, reverse, [&](std::int32_t i) {
+      sweep_awake(r.begin, r.end, reverse, dormant_[0].data(), [&](std::int32_t i) {
         Distance& c = distance_[i];
         if (!active(c.head, first)) return;
+        if (sl[c.a] & sl[c.b]) return rest(dormant_[0], i);
         const glm::vec2 d = x[c.b] - x[c.a];
         const float l2 = d.x * d.x + d.y * d.y, rr = c.rest * c.rest;
         switch (c.mode) {
@@ -484,13 +652,15 @@ void World::solve_run(const Run& r, bool first, bool reverse, double t_start, do
         const float dl = row(k, l - c.rest, W, c.head.lambda, dC);
         x[c.a] -= (wa * dl) * n;
         x[c.b] += (wb * dl) * n;
+        moved(c.a), moved(c.b);
       });
       break;
 
     case ConstraintKind::pivot:
-      sweep(r.begin, r.end, reverse, [&](std::int32_t i) {
+      sweep_awake(r.begin, r.end, reverse, dormant_[1].data(), [&](std::int32_t i) {
         Pivot& c = pivot_[i];
         if (!active(c.head, first)) return;
+        if (sl[c.p] & sl[c.a] & sl[c.b]) return rest(dormant_[1], i);
         const float t = c.t, s = 1 - t;
         const glm::vec2 C = x[c.p] - (s * x[c.a] + t * x[c.b]);
         if (C.x * C.x + C.y * C.y <= slop * slop) return;
@@ -503,13 +673,16 @@ void World::solve_run(const Run& r, bool first, bool reverse, double t_start, do
         x[c.p] += w[c.p] * dl;
         x[c.a] -= (w[c.a] * s) * dl;
         if (c.b != c.a) x[c.b] -= (w[c.b] * t) * dl;
+        moved(c.p), moved(c.a), moved(c.b);
       });
       break;
 
     case ConstraintKind::angle_range:
-      sweep(r.begin, r.end, reverse, [&](std::int32_t i) {
+      sweep_awake(r.begin, r.end, reverse, dormant_[2].data(), [&](std::int32_t i) {
         AngleRange& c = angle_[i];
         if (!active(c.head, first)) return;
+        if (c.scalar < 0 && (sl[c.p] & sl[c.q]) && (c.r0 < 0 || (sl[c.r0] & sl[c.r1])))
+          return rest(dormant_[2], i);
         const glm::vec2 u = x[c.q] - x[c.p];
         const glm::vec2 rv = c.r0 < 0 ? glm::vec2{1, 0} : x[c.r1] - x[c.r0];
         const float uu = u.x * u.x + u.y * u.y, rr = rv.x * rv.x + rv.y * rv.y;
@@ -544,10 +717,15 @@ void World::solve_run(const Run& r, bool first, bool reverse, double t_start, do
         }
         const glm::vec2 gu = perp(u) / uu;
         const glm::vec2 gr = c.r0 < 0 ? glm::vec2{0, 0} : perp(rv) / rr;
-        const float wp = w[c.p], wq = w[c.q];
-        const float wr0 = c.r0 < 0 ? 0 : w[c.r0], wr1 = c.r0 < 0 ? 0 : w[c.r1];
+        float wp = w[c.p], wq = w[c.q];
+        float wr0 = c.r0 < 0 ? 0 : w[c.r0], wr1 = c.r0 < 0 ? 0 : w[c.r1];
         const float ws = c.scalar < 0 ? 0 : sw_[c.scalar];
-        const float W = (wp + wq) / uu + (c.r0 < 0 ? 0 : (wr0 + wr1) / rr) + ws * gs * gs;
+        const float Wu = (wp + wq) / uu, Wr = c.r0 < 0 ? 0 : (wr0 + wr1) / rr;
+        float W = Wu + Wr + ws * gs * gs;
+        if (c.shock && Wu > 0 && Wr > 0) {  // the side met first in this sweep holds
+          if (odd) wp = wq = 0, W -= Wu;
+          else wr0 = wr1 = 0, W -= Wr;
+        }
         if (!(W > 0)) return;
         const StiffnessCoeffs& k = K[c.head.stiffness];
         float dC = 0;
@@ -562,15 +740,18 @@ void World::solve_run(const Run& r, bool first, bool reverse, double t_start, do
         if (c.r0 >= 0) {
           x[c.r1] -= (wr1 * dl) * gr;
           x[c.r0] += (wr0 * dl) * gr;
+          moved(c.r0), moved(c.r1);
         }
+        moved(c.p), moved(c.q);
         if (c.scalar >= 0) s_[c.scalar] += ws * gs * dl;
       });
       break;
 
     case ConstraintKind::bounds:
-      sweep(r.begin, r.end, reverse, [&](std::int32_t i) {
+      sweep_awake(r.begin, r.end, reverse, dormant_[3].data(), [&](std::int32_t i) {
         Bounds& c = bounds_[i];
         if (!active(c.head, first)) return;
+        if (sl[c.p]) return rest(dormant_[3], i);
         const glm::vec2 p = x[c.p];
         const glm::vec2 C = p - glm::clamp(p, c.lo, c.hi);
         if (C.x == 0 && C.y == 0) return;
@@ -580,6 +761,7 @@ void World::solve_run(const Run& r, bool first, bool reverse, double t_start, do
         const glm::vec2 v = p - xp[c.p];
         float lx = 0, ly = 0;  // an inequality: no memory between iterations
         x[c.p] += W * glm::vec2{C.x != 0 ? row(k, C.x, W, lx, v.x) : 0, C.y != 0 ? row(k, C.y, W, ly, v.y) : 0};
+        moved(c.p);
       });
       break;
 
@@ -592,6 +774,7 @@ void World::solve_run(const Run& r, bool first, bool reverse, double t_start, do
         const glm::vec2 C = x[c.p] - c.goal, v = x[c.p] - xp[c.p];
         const StiffnessCoeffs& k = K[c.head.stiffness];
         x[c.p] += W * glm::vec2{row(k, C.x, W, c.head.lambda, v.x), row(k, C.y, W, c.head.lambda_y, v.y)};
+        moved(c.p);
       });
       break;
 
@@ -615,7 +798,7 @@ void World::solve_run(const Run& r, bool first, bool reverse, double t_start, do
         const StiffnessCoeffs& k = K[c.head.stiffness];
         const glm::vec2 shift = W * glm::vec2{row(k, C.x, W, c.head.lambda, v.x), row(k, C.y, W, c.head.lambda_y, v.y)};
         for (int j = B.first; j < B.first + B.count; ++j)
-          if (w[j] > 0) x[j] += shift;
+          if (w[j] > 0) x[j] += shift, moved(j);
       });
       break;
 
@@ -653,6 +836,7 @@ void World::solve_run(const Run& r, bool first, bool reverse, double t_start, do
           const glm::vec2 C = x[j] - g, v = x[j] - xp[j];
           float lx = 0, ly = 0;
           x[j] += w[j] * glm::vec2{row(k, C.x, w[j], lx, v.x), row(k, C.y, w[j], ly, v.y)};
+          moved(j);
         }
       });
       break;
@@ -704,6 +888,7 @@ void World::solve_run(const Run& r, bool first, bool reverse, double t_start, do
         const glm::vec2 dl{row(k, C.x, W, c.head.lambda, v.x), row(k, C.y, W, c.head.lambda_y, v.y)};
         x[c.a] += (wa * s) * dl;
         if (c.b != c.a) x[c.b] += (wb * t) * dl;
+        moved(c.a), moved(c.b);
       });
       break;
 
@@ -716,6 +901,7 @@ void World::solve_run(const Run& r, bool first, bool reverse, double t_start, do
         const double u0 = span > 0 ? (t_start - c.t0) / span : 1.0;
         const double u1 = span > 0 ? (t_end - c.t0) / span : 1.0;
         const glm::vec2 start = xp[c.p];
+        moved(c.p);
         if (u1 >= 1) {  // arrived: at rest on the goal
           x[c.p] = c.goal;
           xp_[c.p] = c.goal;
@@ -732,6 +918,7 @@ void World::solve_run(const Run& r, bool first, bool reverse, double t_start, do
         Custom& c = custom_[i];
         if (!active(c.head, first)) return;
         c.fn(*this, c.user, K[c.head.stiffness].k);
+        rouse_all();  // it may have moved anything
       });
       break;
   }

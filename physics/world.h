@@ -61,6 +61,12 @@ struct WorldConfig {
   bool symmetric = true;       // sweep long runs of one kind backward on odd
                                // iterations, so pushes travel both ways
   std::int64_t max_catch_up_steps = 120 * 60;  // advance_to skips beyond this
+  // Rest: a particle slower than sleep_speed for sleep_time is frozen, and
+  // geometric constraints whose particles all rest are skipped (Box2D's
+  // sleeping, per particle). Anything that moves one wakes it at once.
+  bool sleep = true;
+  float sleep_speed = 0.5f;    // px/s
+  float sleep_time = 0.25f;    // s
 };
 
 // A body: particles [first, first + count) and their rest shape.
@@ -85,7 +91,7 @@ class World {
   // --- particles (inverse mass 0 = pinned) ---
   int add_particle(glm::vec2 x, float inverse_mass);
   int particle_count() const { return static_cast<int>(x_.size()); }
-  glm::vec2& x(int i) { return x_[i]; }
+  glm::vec2& x(int i) { return x_[i]; }       // writes are noticed at the next step
   glm::vec2 x(int i) const { return x_[i]; }
   glm::vec2& x_prev(int i) { return xp_[i]; }
   glm::vec2 x_prev(int i) const { return xp_[i]; }
@@ -95,6 +101,9 @@ class World {
   void set_velocity(int i, glm::vec2 v);      // moves x_prev: a release / flick
   void teleport(int i, glm::vec2 to);         // moves x and x_prev: no velocity
   bool valid_particle(int i) const { return i >= 0 && i < particle_count(); }
+  bool resting(int i) const { return asleep_[i] != 0; }
+  void wake(int i);
+  bool at_rest() const;                        // every particle and scalar resting
 
   // --- bodies ---
   int add_body(std::span<const glm::vec2> xs, std::span<const float> inverse_masses);
@@ -123,13 +132,18 @@ class World {
   // --- constraints, solved in creation order ---
   template <class C>
   ConstraintId add(C c, Stiffness s = Stiffness::rigid(), int condition = -1);
+  // Edit a record in place (wakes the particles it acts on). Unchecked id.
   template <class C>
-  C& get(ConstraintId id) { return store<C>()[id.index]; }
+  C& get(ConstraintId id) {
+    wake_record(store<C>()[id.index]);
+    if constexpr (kDormantKind<C> >= 0) adj_dirty_ = true;  // its particles may change
+    return store<C>()[id.index];
+  }
   template <class C>
   const C& get(ConstraintId id) const { return const_cast<World*>(this)->store<C>()[id.index]; }
   bool valid(ConstraintId id) const;          // refers to an existing record
   ConstraintHead& head(ConstraintId id);      // invalid id: a harmless dummy
-  void enable(ConstraintId id, bool on) { head(id).enabled = on; }
+  void enable(ConstraintId id, bool on);
   bool enabled(ConstraintId id) { return head(id).enabled; }
   void set_stiffness(ConstraintId id, Stiffness s);
   void refresh(ConstraintId id);              // after editing an AngleRange's lo / hi
@@ -164,16 +178,38 @@ class World {
   struct Morph { ConstraintId id; float from, to; double t0, t1; };
 
   template <class C> std::vector<C>& store();
+  // Geometric kinds whose records go dormant while all their particles rest:
+  // a dormant record is skipped without being read (a bit per record), and a
+  // particle that wakes rouses its records through the adjacency below.
+  template <class C>
+  static constexpr int kDormantKind = std::is_same_v<C, Distance>     ? 0
+                                      : std::is_same_v<C, Pivot>      ? 1
+                                      : std::is_same_v<C, AngleRange> ? 2
+                                      : std::is_same_v<C, Bounds>     ? 3
+                                                                      : -1;
+  void rebuild_adjacency();
+  void rouse(int i);     // a resting particle moves: wake it and its records
+  void rouse_all();
   int stiffness_index(Stiffness s);
   void derive(AngleRange& c) const;
+  template <class C> void wake_record(const C& c);
+  void wake_constraint(ConstraintId id);
   void substep_once(double t_start);
   void integrate(float h);
   void sanitize(float h);
-  void solve_run(const Run& r, bool first, bool reverse, double t_start, double t_end);
+  void solve_run(const Run& r, bool first, bool reverse, bool odd, double t_start, double t_end);
 
   WorldConfig config_;
   std::vector<glm::vec2> x_, xp_, rest_;
   std::vector<float> w_;
+  std::vector<glm::vec2> x_end_;       // x after the last substep: spots outside writes
+  std::vector<std::uint16_t> calm_;    // substeps in a row below sleep_speed
+  std::vector<std::uint8_t> asleep_;
+  std::uint16_t calm_needed_ = 30;
+  std::vector<std::uint32_t> adj_start_, adj_;  // particle -> (kind << 28 | index)
+  std::vector<std::uint64_t> dormant_[4];
+  bool adj_dirty_ = true;
+  float decay_ = 1;
   std::vector<Body> bodies_;
   std::vector<float> s_, sp_, sw_;
   std::vector<std::function<bool(const World&)>> conds_;
@@ -221,6 +257,17 @@ std::vector<C>& World::store() {
 }
 
 template <class C>
+void World::wake_record(const C& c) {
+  if constexpr (requires { c.a; c.b; }) { wake(c.a); wake(c.b); }
+  if constexpr (requires { c.p; }) wake(c.p);
+  if constexpr (requires { c.q; c.r0; c.r1; }) { wake(c.q); wake(c.r0); wake(c.r1); }
+  if constexpr (requires { c.body; }) {
+    if (c.body >= 0 && c.body < body_count())
+      for (int i = 0; i < bodies_[c.body].count; ++i) wake(bodies_[c.body].first + i);
+  }
+}
+
+template <class C>
 constexpr ConstraintKind kind_of() {
   if constexpr (std::is_same_v<C, Distance>) return ConstraintKind::distance;
   else if constexpr (std::is_same_v<C, Pivot>) return ConstraintKind::pivot;
@@ -261,6 +308,8 @@ ConstraintId World::add(C c, Stiffness s, int condition) {
   if constexpr (std::is_same_v<C, Pivot> || std::is_same_v<C, Grab>) {
     if (c.a == c.b) c.t = 0;
   }
+  wake_record(c);
+  adj_dirty_ = true;
   auto& v = store<C>();
   const auto index = static_cast<std::int32_t>(v.size());
   v.push_back(c);

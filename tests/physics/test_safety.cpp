@@ -97,13 +97,7 @@ TEST_CASE("a teleport every step and a dock at the grab point stay finite", "[sa
 
 TEST_CASE("property: 10^6 random grabs, flicks and teleports keep the world finite and bounded",
           "[safety][property]") {
-  // 10^6 steps; under AddressSanitizer (an order of magnitude slower) the same
-  // test runs 10^5 steps so the sanitizer suite stays reasonable.
-#if defined(__SANITIZE_ADDRESS__)
-  const int steps = 100000;
-#else
   const int steps = 1000000;
-#endif
   WorldConfig c;
   c.damping_per_s = 0.5f;
   Scene s(c);

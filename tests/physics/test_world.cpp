@@ -3,6 +3,7 @@
 #include <glm/geometric.hpp>
 
 #include "physics/angle.h"
+#include "physics/magic.h"
 #include "physics/world.h"
 #include "rig.h"
 
@@ -216,4 +217,39 @@ TEST_CASE("a custom constraint is a function and a slot (the header's example)",
     w.step();
     REQUIRE(glm::length(w.x(p) - f.centre) <= 50.01f);
   }
+}
+
+TEST_CASE("resting particles sleep, and wake the moment anything pushes them", "[world][sleep]") {
+  WorldConfig c;
+  c.damping_per_s = 6;  // pushed blades glide to a stop
+  World w(c);
+  std::vector<test::Blade> bl;
+  for (int i = 0; i < 6; ++i) bl.push_back(add_blade(w, {0, 0}, deg(20.0f * i), 100, 0, 1));
+  for (int i = 0; i + 1 < 6; ++i)
+    w.add(AngleRange{.p = bl[i + 1].pivot, .q = bl[i + 1].tip, .r0 = bl[i].pivot, .r1 = bl[i].tip,
+                     .lo = deg(10), .hi = deg(180), .shock = true});
+  CHECK_FALSE(w.at_rest());
+  for (int i = 0; i < 60; ++i) w.step();
+  CHECK(w.at_rest());
+  const std::uint64_t frozen = w.hash();
+  for (int i = 0; i < 60; ++i) w.step();
+  CHECK(w.hash() == frozen);  // resting means bit-for-bit still
+  // A finger drives blade 0 round: every sleeping neighbour is pushed on time.
+  const ConstraintId g = add_grip(w);
+  REQUIRE(grip(w, g, bl[0].pivot, bl[0].tip, w.x(bl[0].tip), w.x(bl[0].tip)));
+  for (int s = 1; s <= 120; ++s) {
+    move_grip(w, g, 100.0f * unit_at(deg(90.0f * s / 120)));
+    w.step();
+    for (int i = 0; i + 1 < 6; ++i)
+      REQUIRE(wrapped_difference(blade_angle(w, bl[i + 1]), blade_angle(w, bl[i])) >= deg(9.5f));
+  }
+  CHECK(blade_angle(w, bl[5]) >= deg(139));
+  CHECK_FALSE(w.at_rest());
+  // A direct write to a resting particle is noticed too.
+  release_grip(w, g, {0, 0});
+  for (int i = 0; i < 360; ++i) w.step();
+  REQUIRE(w.resting(bl[3].tip));
+  w.x(bl[3].tip) = {0, 300};  // far off its rod
+  w.step();
+  CHECK(glm::length(w.x(bl[3].tip)) == Approx(100).margin(0.5));
 }
