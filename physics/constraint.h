@@ -57,12 +57,14 @@ struct Pivot {
 // when r0 < 0), stays within [lo, hi] (wrapped, radians, clockwise on screen
 // positive). lo == hi is an angle spring: a rotation goal about the pivot p.
 // With scalar >= 0 the range is [lo + lo_per_scalar s, hi + hi_per_scalar s]
-// (e.g. the fan's open state), coupled both ways by the scalar's inverse mass.
+// (e.g. the fan's open state): read only, or, with push_scalar, coupled both
+// ways (moving the angle moves the scalar, by its inverse mass).
 struct AngleRange {
   std::int32_t p = 0, q = 0, r0 = -1, r1 = -1;
   float lo = 0, hi = 0;
   std::int32_t scalar = -1;
   float lo_per_scalar = 0, hi_per_scalar = 0;
+  bool push_scalar = false;
   // Shock propagation (Guendelman et al. 2003): the segment met first in the
   // current sweep direction is treated as immovable, so a push travels down a
   // whole chain of ordered blades in one sweep instead of fading by half per

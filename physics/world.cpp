@@ -223,7 +223,7 @@ bool World::at_rest() const {
   for (std::size_t i = 0; i < x_.size(); ++i)
     if (w_[i] > 0 && !asleep_[i]) return false;
   for (std::size_t i = 0; i < s_.size(); ++i)
-    if (sw_[i] > 0 && s_[i] != sp_[i]) return false;
+    if (sw_[i] > 0 && std::fabs(s_[i] - sp_[i]) > 1e-6f) return false;
   return true;
 }
 
@@ -715,11 +715,12 @@ void World::solve_run(const Run& r, bool first, bool reverse, bool odd, double t
           C = d > 0 ? d - half : d + half;
           gs = d > 0 ? -c.hi_per_scalar : -c.lo_per_scalar;
         }
+        if (std::fabs(C) * std::sqrt(uu) <= slop) return;  // within slop at the tip
         const glm::vec2 gu = perp(u) / uu;
         const glm::vec2 gr = c.r0 < 0 ? glm::vec2{0, 0} : perp(rv) / rr;
         float wp = w[c.p], wq = w[c.q];
         float wr0 = c.r0 < 0 ? 0 : w[c.r0], wr1 = c.r0 < 0 ? 0 : w[c.r1];
-        const float ws = c.scalar < 0 ? 0 : sw_[c.scalar];
+        const float ws = c.scalar < 0 || !c.push_scalar ? 0 : sw_[c.scalar];
         const float Wu = (wp + wq) / uu, Wr = c.r0 < 0 ? 0 : (wr0 + wr1) / rr;
         float W = Wu + Wr + ws * gs * gs;
         if (c.shock && Wu > 0 && Wr > 0) {  // the side met first in this sweep holds
@@ -743,7 +744,7 @@ void World::solve_run(const Run& r, bool first, bool reverse, bool odd, double t
           moved(c.r0), moved(c.r1);
         }
         moved(c.p), moved(c.q);
-        if (c.scalar >= 0) s_[c.scalar] += ws * gs * dl;
+        if (ws > 0) s_[c.scalar] += ws * gs * dl;
       });
       break;
 
@@ -772,6 +773,7 @@ void World::solve_run(const Run& r, bool first, bool reverse, bool odd, double t
         const float W = w[c.p];
         if (!(W > 0)) return;
         const glm::vec2 C = x[c.p] - c.goal, v = x[c.p] - xp[c.p];
+        if (C.x * C.x + C.y * C.y <= slop * slop) return;
         const StiffnessCoeffs& k = K[c.head.stiffness];
         x[c.p] += W * glm::vec2{row(k, C.x, W, c.head.lambda, v.x), row(k, C.y, W, c.head.lambda_y, v.y)};
         moved(c.p);
@@ -794,6 +796,7 @@ void World::solve_run(const Run& r, bool first, bool reverse, bool odd, double t
         }
         if (!(M > 0)) return;
         const glm::vec2 C = sum / M - c.goal, v = vel / M;
+        if (C.x * C.x + C.y * C.y <= slop * slop) return;
         const float W = 1 / M;
         const StiffnessCoeffs& k = K[c.head.stiffness];
         const glm::vec2 shift = W * glm::vec2{row(k, C.x, W, c.head.lambda, v.x), row(k, C.y, W, c.head.lambda_y, v.y)};
@@ -846,7 +849,7 @@ void World::solve_run(const Run& r, bool first, bool reverse, bool odd, double t
         ScalarGoal& c = scalar_goal_[i];
         if (!active(c.head, first)) return;
         const float W = sw_[c.s];
-        if (!(W > 0)) return;
+        if (!(W > 0) || std::fabs(s_[c.s] - c.goal) <= 1e-6f) return;
         s_[c.s] += W * row(K[c.head.stiffness], s_[c.s] - c.goal, W, c.head.lambda, s_[c.s] - sp_[c.s]);
       });
       break;
