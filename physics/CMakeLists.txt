@@ -4,6 +4,8 @@ add_library(fandeck_physics STATIC
   stiffness.cpp
   world.cpp
   magic.cpp
+  fan.cpp
+  fan_catalogue.cpp
 )
 target_include_directories(fandeck_physics PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(fandeck_physics PUBLIC glm::glm)

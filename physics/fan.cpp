@@ -1,0 +1,439 @@
+#include "physics/fan.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include <glm/geometric.hpp>
+
+#include "physics/angle.h"
+
+namespace fandeck {
+
+namespace {
+float rad(float deg) { return deg * kPi / 180; }
+bool finite2(glm::vec2 v) { return std::isfinite(v.x) && std::isfinite(v.y); }
+
+// A design-time slider in [0, 1]: 1 is rigid; lower is a softer, bouncier spring.
+Stiffness slider(float s, float zeta) {
+  if (!(s < 0.999f)) return Stiffness::rigid();
+  s = std::max(s, 0.0f);
+  return Stiffness::spring(0.5f + 24 * s * s, zeta);
+}
+
+WorldConfig world_config(const FanParams& p) {
+  WorldConfig c = p.world;
+  c.damping_per_s = p.damping_per_s;
+  return c;
+}
+}  // namespace
+
+int Fan::add_blade_body(glm::vec2 pivot, float angle, float length, float inverse_mass) {
+  const glm::vec2 xs[2] = {pivot, pivot + length * unit_at(angle)};
+  const float ws[2] = {inverse_mass, inverse_mass};
+  const int b = world_.add_body(xs, ws);
+  const int p = world_.body(b).first;
+  world_.add(Distance{.a = p, .b = p + 1, .rest = length});
+  return b;
+}
+
+Fan::Fan(Catalogue catalogue, FanParams params)
+    : cat_(std::move(catalogue)), params_(params), world_(world_config(params)) {
+  const FanParams& P = params_;
+  const float c0 = rad(P.cover_deg);
+  cover_body_ = add_blade_body(P.ring, c0, P.blade_length, P.cover_inverse_mass);
+  ring_ = world_.body(cover_body_).first;
+  cover_tip_ = ring_ + 1;
+  open_ = world_.add_scalar(1, 1);
+  blades_.resize(cat_.categories.size());
+  for (std::size_t i = 0; i < blades_.size(); ++i) {
+    Blade& b = blades_[i];
+    const float a = c0 + rad(P.open_deg) * (i + 1);
+    b.body = add_blade_body(P.ring, a, P.blade_length, P.blade_inverse_mass);
+    b.pivot = world_.body(b.body).first;
+    b.tip = b.pivot + 1;
+    b.bloom = world_.add_scalar(0, 1);
+    const glm::vec2 hinge = P.ring + P.sub_hinge * P.blade_length * unit_at(a);
+    for (std::size_t j = 0; j < cat_.categories[i].subs.size(); ++j)
+      b.sub_body.push_back(add_blade_body(hinge, a, P.sub_length, P.sub_inverse_mass));
+  }
+  // Hinges: blades on the ring, sub-blades on their blade.
+  for (Blade& b : blades_) {
+    b.hinge = world_.add(Pivot{.p = b.pivot, .a = ring_, .b = ring_});
+    for (int s : b.sub_body)
+      world_.add(Pivot{.p = world_.body(s).first, .a = b.pivot, .b = b.tip, .t = P.sub_hinge});
+  }
+  // Open state and blooms: custom scalars that drift to their goals.
+  const Stiffness drift = Stiffness::settle(P.drift_s);
+  world_.add(ScalarRange{.s = open_, .lo = 0, .hi = 1});
+  open_goal_ = world_.add(ScalarGoal{.s = open_, .goal = 1}, drift);
+  for (Blade& b : blades_) {
+    world_.add(ScalarRange{.s = b.bloom, .lo = 0, .hi = 1});
+    b.bloom_goal = world_.add(ScalarGoal{.s = b.bloom, .goal = 0}, drift);
+  }
+  // The ordering force field and the spread springs, both scaled by the open
+  // state (bloom for sub-blades). Category pairs are linked by relink().
+  const Stiffness spread = Stiffness::spring(P.spread_hz, P.spread_zeta);
+  auto order = [&](int p, int q, int r0, int r1, int s, float mn, float mx) {
+    return world_.add(AngleRange{.p = p, .q = q, .r0 = r0, .r1 = r1, .lo = 0, .hi = rad(P.closed_deg),
+                                 .scalar = s, .lo_per_scalar = rad(mn), .hi_per_scalar = rad(mx - P.closed_deg),
+                                 .shock = true});
+  };
+  auto spring = [&](int p, int q, int r0, int r1, int s, float deg) {
+    return world_.add(AngleRange{.p = p, .q = q, .r0 = r0, .r1 = r1, .scalar = s,
+                                 .lo_per_scalar = rad(deg), .hi_per_scalar = rad(deg)}, spread);
+  };
+  for (Blade& b : blades_) {
+    b.order = order(b.pivot, b.tip, ring_, cover_tip_, open_, P.min_deg, P.max_deg);
+    b.spread = spring(b.pivot, b.tip, ring_, cover_tip_, open_, P.open_deg);
+    int r0 = b.pivot;
+    for (int s : b.sub_body) {
+      const int q = world_.body(s).first;
+      order(q, q + 1, r0, r0 + 1, b.bloom, P.sub_min_deg, P.sub_max_deg);
+      spring(q, q + 1, r0, r0 + 1, b.bloom, P.sub_open_deg);
+      r0 = q;
+    }
+  }
+  // The last blade never comes round to the cover from behind.
+  const int open_enough = world_.add_condition([s = open_](const World& w) { return w.scalar(s) >= 0.5f; });
+  wrap_ = world_.add(AngleRange{.p = ring_, .q = cover_tip_, .r0 = ring_, .r1 = cover_tip_,
+                                .lo = rad(P.min_deg), .hi = kTwoPi - rad(P.min_deg)}, Stiffness::rigid(), open_enough);
+  // Table friction: the idle cover stays where it was put.
+  for (int k = 0; k < 2; ++k) anchor_[k] = world_.add(PointGoal{.p = ring_ + k, .goal = world_.x(ring_ + k)}, Stiffness::settle(0.05f));
+  // Magic: lock, re-orient, grid holds, flights, then the fingers (last word).
+  const int lock = world_.add_condition([this](const World&) { return locked(); });
+  for (Blade& b : blades_)
+    b.lock = world_.add(AngleRange{.p = b.pivot, .q = b.tip, .r0 = ring_, .r1 = cover_tip_},
+                        slider(P.lock_strength, 0.3f), lock);
+  reorient_spring_ = world_.add(AngleRange{.p = ring_, .q = cover_tip_}, slider(P.reorient_strength, 0.5f));
+  world_.enable(reorient_spring_, false);
+  for (Blade& b : blades_) {
+    b.hold_pivot = world_.add(PointGoal{.p = b.pivot}, slider(P.grid_strength, 0.7f));
+    b.hold_tip = world_.add(PointGoal{.p = b.tip}, slider(P.grid_strength, 0.7f));
+    world_.enable(b.hold_pivot, false);
+    world_.enable(b.hold_tip, false);
+    b.flight = add_flight(world_, b.body);
+  }
+  for (Finger& f : fingers_) f.grip = add_grip(world_, P.magic ? grip_strength() : Stiffness::spring(6, 0.7f));
+  relink();
+}
+
+// Ordering and spread link each attached blade to the previous attached one
+// (the cover for the first); while a finger holds the cover, its pair also
+// pushes the open state, so turning the cover opens or closes the fan.
+void Fan::relink() {
+  int p = ring_, q = cover_tip_;
+  const bool pushing = cover_fingers() > 0;
+  for (Blade& b : blades_) {
+    for (ConstraintId id : {b.order, b.spread}) {
+      AngleRange& r = world_.get<AngleRange>(id);
+      r.r0 = p, r.r1 = q, r.push_scalar = pushing && p == ring_;
+      world_.enable(id, b.attached);
+    }
+    if (b.attached) p = b.pivot, q = b.tip;
+  }
+  AngleRange& w = world_.get<AngleRange>(wrap_);
+  w.r0 = p, w.r1 = q;
+  world_.enable(wrap_, p != ring_);
+}
+
+std::array<int, 2> Fan::particles(Part part) const {
+  const int n = blade_count();
+  if (part.kind == Part::Kind::cover) return {ring_, cover_tip_};
+  if (part.blade < 0 || part.blade >= n) return {-1, -1};
+  const Blade& b = blades_[part.blade];
+  if (part.kind == Part::Kind::blade) return {b.pivot, b.tip};
+  if (part.kind != Part::Kind::sub_blade || part.sub < 0 || part.sub >= static_cast<int>(b.sub_body.size()))
+    return {-1, -1};
+  const int q = world_.body(b.sub_body[part.sub]).first;
+  return {q, q + 1};
+}
+
+float Fan::angle(Part part) const {
+  const auto [p, q] = particles(part);
+  return p < 0 ? 0.0f : direction_angle(world_.x(q) - world_.x(p));
+}
+
+Part Fan::hit_test(glm::vec2 at) const {
+  Part best;
+  float best_d = 1e30f;
+  auto consider = [&](Part part, float width) {
+    const auto [p, q] = particles(part);
+    const glm::vec2 a = world_.x(p), d = world_.x(q) - a;
+    const float l2 = glm::dot(d, d);
+    if (l2 <= 0) return;
+    const float t = glm::dot(at - a, d) / l2;
+    const float off = std::fabs(cross(d, at - a)) / std::sqrt(l2);
+    if (t < 0 || t > 1 || off > 0.5f * width || off >= best_d) return;
+    best = part, best_d = off;
+  };
+  if (!finite2(at)) return best;
+  consider({Part::Kind::cover}, params_.blade_width);
+  for (int i = 0; i < blade_count(); ++i) {
+    consider({Part::Kind::blade, i}, params_.blade_width);
+    if (world_.scalar(blades_[i].bloom) >= 0.5f)
+      for (int j = 0; j < static_cast<int>(blades_[i].sub_body.size()); ++j)
+        consider({Part::Kind::sub_blade, i, j}, params_.sub_width);
+  }
+  return best;
+}
+
+Fan::Finger* Fan::finger(int id) {
+  for (Finger& f : fingers_)
+    if (f.id == id && id >= 0) return &f;
+  return nullptr;
+}
+
+int Fan::cover_fingers() const {
+  return static_cast<int>(std::count_if(fingers_.begin(), fingers_.end(), [](const Finger& f) {
+    return f.id >= 0 && f.part.kind == Part::Kind::cover;
+  }));
+}
+
+bool Fan::finger_begin(int id, Part part, glm::vec2 p, std::int64_t t_us) {
+  advance_to(t_us);
+  const auto [a, b] = particles(part);
+  if (id < 0 || a < 0 || finger(id) || !finite2(p)) return false;
+  auto free = std::find_if(fingers_.begin(), fingers_.end(), [](const Finger& f) { return f.id < 0; });
+  if (free == fingers_.end() || !grip(world_, free->grip, a, b, p, p)) return false;
+  free->id = id, free->part = part;
+  reorient(-1, t_us);  // the user takes over
+  if (part.kind == Part::Kind::blade && flying(world_, blades_[part.blade].flight) && !grid_)
+    land(world_, blades_[part.blade].flight), blades_[part.blade].docking = false;
+  if (part.kind == Part::Kind::cover) {
+    set_anchor(false);
+    world_.enable(open_goal_, false);  // the finger decides the open state now
+    if (cover_fingers() == 2 && params_.magic && !locked()) capture_lock();
+    relink();
+  }
+  return true;
+}
+
+void Fan::set_anchor(bool on) {
+  for (int k = 0; k < 2; ++k) {
+    world_.get<PointGoal>(anchor_[k]).goal = world_.x(ring_ + k);
+    world_.enable(anchor_[k], on);
+  }
+}
+
+void Fan::finger_move(int id, glm::vec2 p, std::int64_t t_us) {
+  advance_to(t_us);
+  Finger* f = finger(id);
+  if (!f || !finite2(p)) return;
+  move_grip(world_, f->grip, p);
+  if (f->part.kind != Part::Kind::blade || !params_.magic || grid_ || cover_fingers() == 0) return;
+  const Blade& b = blades_[f->part.blade];
+  if (b.attached && glm::length(world_.x(b.pivot) - world_.x(ring_)) > params_.detach_px) detach(f->part.blade, p);
+}
+
+void Fan::detach(int i, glm::vec2 toward) {
+  Blade& b = blades_[i];
+  b.attached = false;
+  world_.enable(b.hinge, false);
+  relink();
+  const glm::vec2 d = toward - world_.x(ring_);
+  const float l = glm::length(d);
+  if (l > 0)  // the fan flinches toward the tear
+    world_.set_body_velocity(cover_body_, world_.velocity(ring_) + params_.jerk_px_s / l * d);
+}
+
+void Fan::finger_end(int id, glm::vec2 p, glm::vec2 v, std::int64_t t_us) {
+  advance_to(t_us);
+  Finger* f = finger(id);
+  if (!f) return;
+  if (finite2(p)) move_grip(world_, f->grip, p);
+  release_grip(world_, f->grip, finite2(v) ? v : glm::vec2{0, 0});
+  const Part part = f->part;
+  f->id = -1;
+  if (part.kind == Part::Kind::cover && cover_fingers() == 0) {
+    world_.get<ScalarGoal>(open_goal_).goal = open() >= 0.5f ? 1.0f : 0.0f;  // drift the rest of the way
+    world_.enable(open_goal_, true);
+    set_anchor(true);
+    relink();
+  }
+  if (part.kind != Part::Kind::blade || blades_[part.blade].attached || grid_ || !params_.magic) return;
+  const Blade& b = blades_[part.blade];
+  const glm::vec2 hinge = world_.x(b.pivot), ring = world_.x(ring_);
+  if (glm::length(hinge - ring) < params_.attach_px) return dock(part.blade, params_.dock_s, slot_angle(part.blade));
+  const ShotVerdict shot = judge_shot(hinge, finite2(v) ? v : glm::vec2{0, 0}, ring, params_.damping_per_s, params_.aim);
+  if (shot.capture) dock(part.blade, static_cast<float>(shot.arrive_s), slot_angle(part.blade));
+}
+
+// The slot between the attached neighbours (after the last one at the end).
+float Fan::slot_angle(int i) const {
+  float before = angle({Part::Kind::cover});
+  for (int k = i - 1; k >= 0; --k)
+    if (blades_[k].attached) {
+      before = angle({Part::Kind::blade, k});
+      break;
+    }
+  for (int k = i + 1; k < blade_count(); ++k)
+    if (blades_[k].attached) return before + 0.5f * wrapped_difference(angle({Part::Kind::blade, k}), before);
+  return before + rad(params_.open_deg) * std::max(open(), 0.3f);
+}
+
+void Fan::dock(int i, float seconds, float angle) {
+  blades_[i].docking = true;
+  fly_body(world_, blades_[i].flight, {world_.x(ring_), angle}, seconds);
+}
+
+Pose Fan::cell(int i) const {
+  const float w = params_.blade_width + params_.grid_gap, g = params_.grid_gap;
+  const int cols = std::max(1, static_cast<int>((size_.x - g) / w));
+  const int col = i % cols, row = i / cols;
+  return {{g + 0.5f * params_.blade_width + col * w, g + params_.blade_length + row * (params_.blade_length + g)},
+          -0.5f * kPi};
+}
+
+void Fan::on_step() {
+  for (Blade& b : blades_) {
+    if (!arrived(world_, b.flight)) continue;
+    land(world_, b.flight);
+    if (b.docking) {
+      b.docking = false, b.attached = true;
+      world_.enable(b.hinge, true);
+      relink();
+    } else if (grid_) {  // hold the cell with the grid stiffness
+      world_.get<PointGoal>(b.hold_pivot).goal = world_.x(b.pivot);
+      world_.get<PointGoal>(b.hold_tip).goal = world_.x(b.tip);
+      world_.enable(b.hold_pivot, true);
+      world_.enable(b.hold_tip, true);
+    }
+  }
+}
+
+void Fan::capture_lock() {
+  const float cover = angle({Part::Kind::cover});
+  for (int i = 0; i < blade_count(); ++i) {
+    AngleRange& r = world_.get<AngleRange>(blades_[i].lock);
+    r.lo = r.hi = wrapped_difference(angle({Part::Kind::blade, i}), cover);
+    world_.refresh(blades_[i].lock);
+  }
+}
+
+bool Fan::set_lock(bool on, std::int64_t t_us) {
+  advance_to(t_us);
+  if (!params_.magic) return false;
+  if (on && !locked()) capture_lock();
+  locked_ = on;
+  return true;
+}
+
+// The cover turns (the blades locked to it) until the blade stands upright.
+bool Fan::reorient(int i, std::int64_t t_us) {
+  advance_to(t_us);
+  if (i < 0) {
+    if (reorient_ >= 0) set_anchor(cover_fingers() == 0);
+    reorient_ = -1;
+    world_.enable(reorient_spring_, false);
+    return true;
+  }
+  if (!params_.magic || grid_ || i >= blade_count() || !blades_[i].attached) return false;
+  if (!locked()) capture_lock();
+  AngleRange& r = world_.get<AngleRange>(reorient_spring_);
+  r.lo = r.hi = -0.5f * kPi - wrapped_difference(angle({Part::Kind::blade, i}), angle({Part::Kind::cover}));
+  world_.refresh(reorient_spring_);
+  world_.enable(reorient_spring_, true);
+  set_anchor(false);
+  reorient_ = i;
+  return true;
+}
+
+bool Fan::set_grid(bool on, std::int64_t t_us) {
+  advance_to(t_us);
+  if (!params_.magic) return false;
+  if (on == grid_) return true;
+  reorient(-1, t_us);
+  grid_ = on;
+  for (int i = 0; i < blade_count(); ++i) {
+    Blade& b = blades_[i];
+    world_.enable(b.hold_pivot, false);
+    world_.enable(b.hold_tip, false);
+    if (on) {
+      b.attached = b.docking = false;
+      world_.enable(b.hinge, false);
+      world_.get<ScalarGoal>(b.bloom_goal).goal = 0;
+      fly_body(world_, b.flight, cell(i), params_.grid_s);
+    } else {  // back to the fan, at its open spacing
+      dock(i, params_.grid_s, angle({Part::Kind::cover}) + rad(params_.open_deg) * (i + 1) * open());
+    }
+  }
+  relink();
+  return true;
+}
+
+void Fan::resize(float width, float height, std::int64_t t_us) {
+  advance_to(t_us);
+  if (!(width > 0 && height > 0 && std::isfinite(width) && std::isfinite(height))) return;
+  size_ = {width, height};
+  if (!grid_) return;
+  for (int i = 0; i < blade_count(); ++i) {  // re-flow: fly to the new cells
+    world_.enable(blades_[i].hold_pivot, false);
+    world_.enable(blades_[i].hold_tip, false);
+    fly_body(world_, blades_[i].flight, cell(i), params_.grid_s);
+  }
+}
+
+void Fan::tap(Part part, std::int64_t t_us) {
+  advance_to(t_us);
+  if (part.kind == Part::Kind::cover) {
+    ScalarGoal& g = world_.get<ScalarGoal>(open_goal_);
+    g.goal = g.goal > 0.5f ? 0.0f : 1.0f;
+    world_.enable(open_goal_, true);
+  } else if (particles(part)[0] >= 0) {
+    ScalarGoal& g = world_.get<ScalarGoal>(blades_[part.blade].bloom_goal);
+    g.goal = g.goal > 0.5f ? 0.0f : 1.0f;
+  }
+}
+
+void Fan::advance_to(std::int64_t t_us) {
+  const std::int64_t hz = world_.config().step_hz;
+  const std::int64_t target = (t_us / 1000000) * hz + (t_us % 1000000) * hz / 1000000;
+  if (target - world_.steps() > world_.config().max_catch_up_steps) {  // a stall: skip ahead
+    world_.advance_to_us(t_us);
+    return on_step();
+  }
+  while (world_.steps() < target) {  // one step at a time, so arrivals land on their step
+    const std::int64_t n = world_.steps() + 1;
+    world_.advance_to_us((n / hz) * 1000000 + ((n % hz) * 1000000 + hz - 1) / hz);
+    on_step();
+  }
+  world_.advance_to_us(t_us);
+}
+
+bool Fan::at_rest() const {
+  for (const Finger& f : fingers_)
+    if (f.id >= 0) return false;
+  for (const Blade& b : blades_)
+    if (b.docking || (world_.valid(b.flight.first) && world_.get<Telekinesis>(b.flight.first).head.enabled))
+      return false;
+  return world_.at_rest();
+}
+
+FanSnapshot Fan::snapshot() const {
+  FanSnapshot s;
+  s.t_ms = world_.time() * 1000;
+  s.open = open();
+  s.locked = locked();
+  s.grid = grid_;
+  auto fill = [&](BladeSnapshot& o, int id, const std::string& label, Rgb rgb, Part part, float width) {
+    const auto [p, q] = particles(part);
+    o.id = id, o.label = label, o.rgb = rgb, o.width_px = width;
+    o.pivot = world_.x(p), o.tip = world_.x(q);
+    o.angle_deg = angle(part) * 180 / kPi;
+  };
+  fill(s.cover, -1, cat_.title, {250, 248, 240}, {Part::Kind::cover}, params_.blade_width);
+  const int n = blade_count();
+  for (int i = 0; i < n; ++i) {
+    const Category& c = cat_.categories[i];
+    BladeSnapshot& o = s.blades.emplace_back();
+    fill(o, i, c.label, c.rgb, {Part::Kind::blade, i}, params_.blade_width);
+    o.attached = blades_[i].attached;
+    o.expanded = expanded(i);
+    for (int j = 0; j < static_cast<int>(c.subs.size()); ++j)
+      fill(o.children.emplace_back(), n + i * static_cast<int>(c.subs.size()) + j, c.subs[j].label,
+           c.subs[j].rgb, {Part::Kind::sub_blade, i, j}, params_.sub_width);
+  }
+  return s;
+}
+
+}  // namespace fandeck

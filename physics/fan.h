@@ -1,0 +1,143 @@
+// Fan: the colour fan deck of "The Magic of UI Physics", built only from the
+// engine's constraints, with the intent API the daemon's gesture binding calls.
+//
+// Coordinates are screen pixels (x right, y down; angles clockwise on screen).
+// Every intent carries the event's own timestamp in MICROSECONDS (TouchFrame's
+// t_us); the fan first advances its fixed-step world to that time, then acts.
+// Time never comes from a clock, so replaying the same events at any speed,
+// chunked any way, gives bit-identical state. Velocities are px/s.
+//
+// Model: the cover (heavy) hinges at the ring; N category blades hinge on the
+// ring, each with M sub-blades hinged on it. Open state and each category's
+// bloom are scalar properties in the world, which the ordering ranges and
+// spread springs read (the cover's pair also pushes the open state while the
+// cover is dragged, which is how a cover drag opens or closes the fan).
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <vector>
+
+#include <glm/vec2.hpp>
+
+#include "physics/fan_catalogue.h"
+#include "physics/fan_snapshot.h"
+#include "physics/magic.h"
+#include "physics/world.h"
+
+namespace fandeck {
+
+struct FanParams {
+  glm::vec2 ring{640, 640};      // px: the rivet all category blades hinge on
+  float cover_deg = -170;        // cover direction at start (pointing left)
+  float blade_length = 300;      // px
+  float blade_width = 60;        // px, at the tip
+  float sub_length = 170;        // px
+  float sub_width = 40;          // px
+  float sub_hinge = 0.55f;       // where sub-blades hinge along their blade (0 ring, 1 tip)
+  float cover_inverse_mass = 0.02f;  // the cover is 50x a blade: heavy
+  float blade_inverse_mass = 1;
+  float sub_inverse_mass = 2;
+  float open_deg = 12;           // spacing the spread springs aim for when open
+  float min_deg = 6;             // open: neighbours never closer than this
+  float max_deg = 20;            // open: nor further apart than this
+  float closed_deg = 0.5f;       // closed: how loosely blades stack
+  float sub_open_deg = 8, sub_min_deg = 4, sub_max_deg = 12;  // the same for sub-blades
+  float spread_hz = 2.5f;        // spread springs: the jiggle that settles
+  float spread_zeta = 0.45f;
+  float drift_s = 0.35f;         // open/close and bloom drift: 90 % in this time
+  float damping_per_s = 2.5f;    // air: a flicked blade glides |v| / damping px
+  // The paper's design-time sliders, strength in [0, 1] (1 = rigid); exposed
+  // in the TOML config. Lower is softer and bouncier.
+  float lock_strength = 0.85f;
+  float reorient_strength = 0.5f;
+  float grid_strength = 0.7f;
+  float detach_px = 28;          // pull a blade's hinge this far off the ring to detach
+  float attach_px = 60;          // let go this close to the ring to re-attach
+  float jerk_px_s = 80;          // the fan's kick when a blade tears off
+  float dock_s = 0.25f;          // time to slot a blade dropped near the ring
+  AimCone aim{0.35f, 250, 0.3f}; // lucky shot: 20 degrees either side
+  float grid_s = 0.6f;           // grid flights arrive within this
+  float grid_gap = 16;           // px between grid cells and around them
+  bool magic = true;             // false = scene 0: natural constraints only
+  WorldConfig world{};           // 120 Hz, 4 iterations
+};
+
+struct Part {
+  enum class Kind : std::uint8_t { none, cover, blade, sub_blade };
+  Kind kind = Kind::none;
+  int blade = -1;  // category index for blade and sub_blade
+  int sub = -1;    // sub-blade index
+  friend bool operator==(const Part&, const Part&) = default;
+};
+
+class Fan {
+ public:
+  explicit Fan(Catalogue catalogue = demo_catalogue(), FanParams params = {});
+
+  Part hit_test(glm::vec2 p) const;
+  // A finger lands on a part (usually hit_test's answer) and grips it there.
+  bool finger_begin(int finger, Part part, glm::vec2 p, std::int64_t t_us);
+  void finger_move(int finger, glm::vec2 p, std::int64_t t_us);
+  void finger_end(int finger, glm::vec2 p, glm::vec2 velocity_px_s, std::int64_t t_us);
+  void tap(Part part, std::int64_t t_us);     // cover: open/close; blade: bloom/fold
+  bool set_lock(bool on, std::int64_t t_us);  // false in scene 0
+  bool reorient(int blade, std::int64_t t_us);  // -1 stops; false if not possible
+  bool set_grid(bool on, std::int64_t t_us);
+  void resize(float width, float height, std::int64_t t_us);
+  void advance_to(std::int64_t t_us);         // run the fixed steps up to t_us
+
+  FanSnapshot snapshot() const;
+  bool at_rest() const;  // nothing moving, no finger down, nothing in flight
+
+  float open() const { return world_.scalar(open_); }
+  bool locked() const { return locked_ || reorient_ >= 0; }
+  bool grid() const { return grid_; }
+  bool attached(int blade) const { return blades_[blade].attached; }
+  bool expanded(int blade) const { return world_.get<ScalarGoal>(blades_[blade].bloom_goal).goal > 0.5f; }
+  int blade_count() const { return static_cast<int>(blades_.size()); }
+  const FanParams& params() const { return params_; }
+  const World& world() const { return world_; }
+  // Pivot and tip particles of the cover (blade -1), a blade, or a sub-blade.
+  std::array<int, 2> particles(Part part) const;
+  float angle(Part part) const;  // radians
+
+ private:
+  struct Blade {
+    int body = -1, pivot = -1, tip = -1, bloom = -1;  // bloom: scalar
+    ConstraintId hinge, order, spread, lock, hold_pivot, hold_tip, bloom_goal;
+    Flight flight;
+    bool attached = true, docking = false;
+    std::vector<int> sub_body;
+  };
+  struct Finger {
+    int id = -1;
+    Part part;
+    ConstraintId grip;
+  };
+
+  int add_blade_body(glm::vec2 pivot, float angle, float length, float inverse_mass);
+  void relink();
+  void set_anchor(bool on);
+  void detach(int b, glm::vec2 toward);
+  void dock(int b, float seconds, float angle);
+  void on_step();
+  void capture_lock();
+  float slot_angle(int b) const;
+  Pose cell(int b) const;
+  Finger* finger(int id);
+  int cover_fingers() const;
+
+  Catalogue cat_;
+  FanParams params_;
+  World world_;
+  int cover_body_ = -1, ring_ = -1, cover_tip_ = -1, open_ = -1;
+  ConstraintId open_goal_, wrap_, reorient_spring_, anchor_[2];
+  std::vector<Blade> blades_;
+  std::array<Finger, 4> fingers_{};
+  glm::vec2 size_{1280, 800};
+  bool locked_ = false, grid_ = false;
+  int reorient_ = -1;
+};
+
+}  // namespace fandeck

@@ -1,0 +1,33 @@
+// The fan's content: categories (one blade each) with a label and a colour,
+// each with sub-categories (the blades that bloom from it).
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace fandeck {
+
+using Rgb = std::array<std::uint8_t, 3>;
+
+struct Swatch {
+  std::string label;  // UTF-8
+  Rgb rgb{255, 255, 255};
+};
+
+struct Category {
+  std::string label;
+  Rgb rgb{255, 255, 255};
+  std::vector<Swatch> subs;
+};
+
+struct Catalogue {
+  std::string title;  // printed on the cover
+  std::vector<Category> categories;
+};
+
+// 12 paint-colour families x 8 named shades, light to dark.
+Catalogue demo_catalogue();
+
+}  // namespace fandeck
