@@ -26,12 +26,26 @@ add_library(fandeck_daemon STATIC
   replay_clock.cpp
   commands_gestures.cpp
   commands_kiosk.cpp
+  binding.cpp
+  table.cpp
+  settings.cpp
+  snapshot_json.cpp
+  replay.cpp
+  run.cpp
+  commands_pipeline.cpp
 )
 target_include_directories(fandeck_daemon PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(fandeck_daemon PUBLIC
   fandeck_gestures fandeck_physics fandeck_renderer
   PkgConfig::LIBEVDEV PkgConfig::LIBINPUT PkgConfig::LIBUDEV PkgConfig::MTDEV
   PkgConfig::LIBSYSTEMD yaml-cpp nlohmann_json::nlohmann_json CLI11::CLI11)
+
+# The bundled tour recording for `fandeck demo`: found in the source tree
+# when run from a build, under <datadir>/fandeck once installed.
+target_compile_definitions(fandeck_daemon PRIVATE
+  FANDECK_SOURCE_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
+  FANDECK_INSTALLED_DATA="${CMAKE_INSTALL_FULL_DATADIR}/fandeck")
+install(FILES data/tour.yml DESTINATION ${CMAKE_INSTALL_DATADIR}/fandeck)
 
 add_executable(fandeck main.cpp)
 target_link_libraries(fandeck PRIVATE fandeck_daemon)

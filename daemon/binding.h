@@ -8,8 +8,9 @@
 //                                     cover, so the pair moves and turns the fan
 //   double tap on a category blade -> re-orient the fan to it
 //   long press on the cover        -> grid on / off
-//   cover held + blade pulled away -> the fan detaches the blade (it is told
-//                                     each frame whether a finger rests on the cover)
+//   cover held + blade pulled away -> the resting finger grips the cover when
+//                                     the blade drag begins, and the fan detaches
+//                                     the blade once it is pulled far enough
 //
 // Parts are ints for the recogniser: -1 nothing, 0 the cover, 1 + i the
 // category blade i, 1000 * (1 + i) + j sub-blade j of category i.
@@ -21,13 +22,14 @@
 #include <glm/vec2.hpp>
 
 #include "gestures/gesture.h"
+#include "gestures/touch_frame.h"
 #include "gestures/recognizer.h"
 #include "physics/fan.h"
 
 namespace fandeck {
 
-int part_code(const FanPart& p);
-FanPart part_of(int code);
+int part_code(const Part& p);
+Part part_of(int code);
 Bindings bindings_of(int code);  // what each kind of part responds to
 
 class Binding {
@@ -36,16 +38,24 @@ class Binding {
 
   // Latest screen position of every contact (the binding grabs with real
   // finger positions, not only the gesture's summary).
-  void track(std::int32_t id, glm::vec2 screen_px, bool lifted);
+  // `part` is where the contact landed (the recogniser's hit test).
+  void track(const Contact& c, glm::vec2 screen_px, int part, std::int64_t t_us);
   void apply(const Gesture& g, glm::vec2 screen_size);
-  // Once per frame, after the gestures: fingers of held pairs follow their
-  // contacts; the fan learns whether a finger rests on the cover.
-  void frame(std::size_t fingers_on_cover);
+  // Once per frame, after the gestures: fingers holding the cover follow
+  // their contacts.
+  void frame(std::int64_t t_us);
 
  private:
+  struct Touch {
+    glm::vec2 at{0, 0};
+    int part = -1;
+    bool holding = false;  // a fan finger on the cover that is not a drag
+  };
+  void hold_cover(std::int32_t id, Touch& t, std::int64_t t_us);
+
   Fan& fan_;
-  std::map<std::int32_t, glm::vec2> contacts_;  // id -> screen px
-  std::vector<std::int32_t> pair_;              // the contacts grabbing the locked cover
+  std::map<std::int32_t, Touch> contacts_;  // id -> where it is, what it landed on
+  std::vector<std::int32_t> pair_;          // the two contacts of a cover lock
 };
 
 }  // namespace fandeck

@@ -17,7 +17,7 @@ namespace {
 // The bundled tour: next to the sources in a build tree, under
 // <datadir>/fandeck once installed.
 std::string tour_path() {
-  for (std::string p : {std::string(FANDECK_SOURCE_DATA) + "/tour.evemu", std::string(FANDECK_INSTALLED_DATA) + "/tour.evemu"})
+  for (std::string p : {std::string(FANDECK_SOURCE_DATA) + "/tour.yml", std::string(FANDECK_INSTALLED_DATA) + "/tour.yml"})
     if (std::filesystem::exists(p)) return p;
   return {};
 }

@@ -15,45 +15,6 @@
 namespace fandeck {
 namespace {
 
-CatalogueEntry entry(const char* label, std::array<std::uint8_t, 3> rgb,
-                     std::vector<CatalogueEntry> children = {}) {
-  return CatalogueEntry{label, rgb, std::move(children)};
-}
-
-// A paint maker's fan deck: eight families, each with a few named shades.
-Catalogue demo_catalogue() {
-  Catalogue c;
-  c.title = "Paint colours";
-  c.cover_rgb = {0x2b, 0x2d, 0x42};
-  c.categories = {
-      entry("Reds", {0xc0, 0x39, 0x2b},
-            {entry("Crimson", {0xdc, 0x14, 0x3c}), entry("Brick", {0x9c, 0x3d, 0x2e}),
-             entry("Poppy", {0xe3, 0x4a, 0x33}), entry("Rosewood", {0x65, 0x00, 0x0b})}),
-      entry("Oranges", {0xe6, 0x7e, 0x22},
-            {entry("Tangerine", {0xf2, 0x85, 0x00}), entry("Terracotta", {0xc8, 0x5a, 0x3a}),
-             entry("Apricot", {0xfb, 0xce, 0xb1})}),
-      entry("Yellows", {0xf1, 0xc4, 0x0f},
-            {entry("Ochre", {0xcc, 0x77, 0x22}), entry("Mustard", {0xe1, 0xad, 0x01}),
-             entry("Lemon", {0xff, 0xf4, 0x4f}), entry("Straw", {0xe4, 0xd9, 0x6f})}),
-      entry("Greens", {0x27, 0xae, 0x60},
-            {entry("Sage", {0x9c, 0xaf, 0x88}), entry("Olive", {0x80, 0x80, 0x00}),
-             entry("Emerald", {0x50, 0xc8, 0x78}), entry("Forest", {0x22, 0x8b, 0x22})}),
-      entry("Blues", {0x29, 0x80, 0xb9},
-            {entry("Navy", {0x1f, 0x2a, 0x44}), entry("Cobalt", {0x00, 0x47, 0xab}),
-             entry("Sky", {0x87, 0xce, 0xeb}), entry("Teal", {0x00, 0x80, 0x80})}),
-      entry("Purples", {0x8e, 0x44, 0xad},
-            {entry("Lavender", {0xb5, 0x7e, 0xdc}), entry("Plum", {0x8e, 0x45, 0x85}),
-             entry("Aubergine", {0x3b, 0x0a, 0x45})}),
-      entry("Neutrals", {0xbd, 0xb7, 0x6b},
-            {entry("Linen", {0xfa, 0xf0, 0xe6}), entry("Taupe", {0x48, 0x3c, 0x32}),
-             entry("Sand", {0xc2, 0xb2, 0x80}), entry("Stone", {0x92, 0x8e, 0x85})}),
-      entry("Greys", {0x7f, 0x8c, 0x8d},
-            {entry("Charcoal", {0x36, 0x45, 0x4f}), entry("Slate", {0x70, 0x80, 0x90}),
-             entry("Dove", {0xd3, 0xd3, 0xd3})}),
-  };
-  return c;
-}
-
 // A user's mistake, thrown from deep in the reader and caught once.
 struct Fault {
   std::uint32_t line = 0;
@@ -221,8 +182,8 @@ void read_label(Section& s, std::string& out) {
 }
 
 // An array of tables such as [[catalogue.category]]; each element is read by `read`.
-template <class Read>
-std::vector<CatalogueEntry> read_entries(Section& parent, std::string_view key, std::size_t min,
+template <class Entry, class Read>
+std::vector<Entry> read_entries(Section& parent, std::string_view key, std::size_t min,
                                          std::size_t max, Read read) {
   const toml::node* n = parent.take(key);
   if (!n) return {};
@@ -235,7 +196,7 @@ std::vector<CatalogueEntry> read_entries(Section& parent, std::string_view key, 
     parent.fail(*n, key, "needs " + std::to_string(min) + " to " + std::to_string(max) +
                              " entries, got " + std::to_string(arr->size()));
   }
-  std::vector<CatalogueEntry> out;
+  std::vector<Entry> out;
   for (std::size_t i = 0; i < arr->size(); ++i) {
     Section s(*arr->get(i)->as_table(), parent.key_name(key) + "[" + std::to_string(i) + "]");
     out.push_back(read(s));
@@ -249,13 +210,12 @@ void read_catalogue(Section& root, Catalogue& c) {
   if (!t) return;
   Section s(*t, "catalogue");
   s.string("title", c.title);
-  read_colour(s, "cover_colour", c.cover_rgb, false);
-  auto categories = read_entries(s, "category", 1, 64, [](Section& cat) {
-    CatalogueEntry e;
+  auto categories = read_entries<Category>(s, "category", 1, 64, [](Section& cat) {
+    Category e;
     read_label(cat, e.label);
     read_colour(cat, "colour", e.rgb, true);
-    e.children = read_entries(cat, "sub", 0, 32, [](Section& sub) {
-      CatalogueEntry child;
+    e.subs = read_entries<Swatch>(cat, "sub", 0, 32, [](Section& sub) {
+      Swatch child;
       read_label(sub, child.label);
       read_colour(sub, "colour", child.rgb, true);
       return child;

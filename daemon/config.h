@@ -15,23 +15,12 @@
 #include <vector>
 
 #include "gestures/recognizer_config.h"
+#include "physics/fan_catalogue.h"
 
 namespace fandeck {
 
-// One blade of the fan: a category, or a sub-category of one.
-struct CatalogueEntry {
-  std::string label;                      // UTF-8, non-empty
-  std::array<std::uint8_t, 3> rgb{0, 0, 0};
-  std::vector<CatalogueEntry> children;   // sub-categories (categories only)
-  bool operator==(const CatalogueEntry&) const = default;
-};
-
-struct Catalogue {
-  std::string title;                      // the cover's label
-  std::array<std::uint8_t, 3> cover_rgb{0, 0, 0};
-  std::vector<CatalogueEntry> categories; // blade ids follow this order
-  bool operator==(const Catalogue&) const = default;
-};
+// The catalogue (categories, sub-categories, labels, colours) is the fan's
+// own type: physics/fan_catalogue.h. The loader fills it.
 
 // The fan's design-time parameters, as plain numbers. The daemon maps them
 // onto the physics model's own parameter struct. Lengths are screen pixels

@@ -10,6 +10,7 @@ int main(int argc, char** argv) {
   fandeck::add_input_commands(app, &result);
   fandeck::add_gesture_commands(app, &result);
   fandeck::add_kiosk_commands(app, &result);
+  fandeck::add_pipeline_commands(app, &result);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -45,15 +45,20 @@ class Commands : public ControlHandler {
 
   nlohmann::json handle(const ControlCommand& c) override {
     Fan& fan = table_.fan();
+    const std::int64_t t = table_.now_us();
+    const Part cover{Part::Kind::cover, -1, -1};
     switch (c.verb) {
-      case ControlCommand::Verb::open: fan.set_open(true); break;
-      case ControlCommand::Verb::close: fan.set_open(false); break;
-      case ControlCommand::Verb::lock: fan.lock(c.on); break;
-      case ControlCommand::Verb::grid: fan.grid(c.on); break;
+      // A tap on the cover toggles; open and close only tap when needed.
+      case ControlCommand::Verb::open: if (fan.open() < 0.5f) fan.tap(cover, t); break;
+      case ControlCommand::Verb::close: if (fan.open() >= 0.5f) fan.tap(cover, t); break;
+      case ControlCommand::Verb::lock:
+        if (!fan.set_lock(c.on, t)) return {{"ok", false}, {"error", "the lock is not available"}};
+        break;
+      case ControlCommand::Verb::grid: fan.set_grid(c.on, t); break;
       case ControlCommand::Verb::reorient:
-        if (c.id < 0 || c.id >= static_cast<int>(table_.snapshot().blades.size()))
+        if (c.id < 0 || c.id >= fan.blade_count())
           return {{"ok", false}, {"error", "no blade " + std::to_string(c.id)}};
-        fan.reorient(c.id);
+        if (!fan.reorient(c.id, t)) return {{"ok", false}, {"error", "cannot re-orient to blade " + std::to_string(c.id)}};
         break;
       case ControlCommand::Verb::state: return {{"ok", true}, {"state", to_json(table_.snapshot())}};
       case ControlCommand::Verb::screenshot: {
@@ -241,11 +246,11 @@ int run(const RunOptions& o, std::ostream& log) {
           break;
         case SDL_KEYDOWN:
           switch (ev.key.keysym.sym) {
-            case SDLK_l: table.fan().lock(!table.snapshot().locked); break;
-            case SDLK_g: table.fan().grid(!table.snapshot().grid); break;
+            case SDLK_l: table.fan().set_lock(!table.fan().locked(), table.now_us()); break;
+            case SDLK_g: table.fan().set_grid(!table.fan().grid(), table.now_us()); break;
             case SDLK_r: {
-              const int n = static_cast<int>(table.snapshot().blades.size());
-              if (n) table.fan().reorient(reorient_next++ % n);
+              const int n = table.fan().blade_count();
+              if (n) table.fan().reorient(reorient_next++ % n, table.now_us());
               break;
             }
             case SDLK_o: overlay_on = !overlay_on; break;

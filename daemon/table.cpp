@@ -2,13 +2,21 @@
 
 namespace fandeck {
 
-Table::Table(const TableOptions& options) : options_(options) {
-  fan_ = std::make_unique<Fan>(options.catalogue, options.fan, static_cast<float>(options.width),
-                               static_cast<float>(options.height));
+Table::Table(const TableOptions& options) : options_(options) { build(); }
+
+void Table::reconfigure(const TableOptions& options) {
+  options_ = options;
+  build();
+}
+
+void Table::build() {
+  fan_ = std::make_unique<Fan>(options_.catalogue, options_.fan);
+  fan_->resize(static_cast<float>(options_.width), static_cast<float>(options_.height), now_us_);
   binding_ = std::make_unique<Binding>(*fan_);
   // Touches land on whatever part of the fan is under them at that moment.
   HitTest hit = [this](const Contact& c) { return part_code(fan_->hit_test(to_screen(c.nx, c.ny))); };
-  recognizer_ = std::make_unique<Recognizer>(options.gestures, hit, bindings_of);
+  recognizer_ = std::make_unique<Recognizer>(options_.gestures, hit, bindings_of);
+  touches_.clear();
 }
 
 glm::vec2 Table::to_screen(double nx, double ny) const {
@@ -60,15 +68,20 @@ void Table::advance_to(std::int64_t t_us) {
 void Table::feed(const TouchFrame& frame) {
   advance_to(frame.t_us);
   touches_.clear();
-  for (const Contact& c : frame.contacts) {
-    glm::vec2 p = to_screen(c.nx, c.ny);
-    binding_->track(c.id, p, c.state == ContactState::up);
-    if (c.state != ContactState::up && !c.palm) touches_.push_back({c.id, p});
-  }
   std::vector<Gesture> out;
   recognizer_->feed(frame, out);
+  // Positions first (so grips see where fingers are), lifts after the
+  // gestures (so a release is handled before the finger is forgotten).
+  for (const Contact& c : frame.contacts) {
+    glm::vec2 p = to_screen(c.nx, c.ny);
+    if (c.state != ContactState::up)
+      binding_->track(c, p, c.state == ContactState::down ? part_code(fan_->hit_test(p)) : -1, frame.t_us);
+    if (c.state != ContactState::up && !c.palm) touches_.push_back({c.id, p});
+  }
   handle(out);
-  binding_->frame(recognizer_->contacts_on(0));
+  for (const Contact& c : frame.contacts)
+    if (c.state == ContactState::up) binding_->track(c, to_screen(c.nx, c.ny), -1, frame.t_us);
+  binding_->frame(frame.t_us);
 }
 
 bool Table::at_rest() const {
@@ -79,7 +92,7 @@ bool Table::at_rest() const {
 void Table::resize(int width, int height) {
   options_.width = width;
   options_.height = height;
-  fan_->resize(static_cast<float>(width), static_cast<float>(height));
+  fan_->resize(static_cast<float>(width), static_cast<float>(height), now_us_);
 }
 
 Overlay Table::overlay() const {

@@ -43,6 +43,9 @@ class Table {
   std::int64_t now_us() const { return now_us_; }
 
   void resize(int width, int height);
+  // A reloaded configuration: the fan starts afresh with it (touches in
+  // progress end; a reload is an operator's action, not a user's).
+  void reconfigure(const TableOptions& options);
   FanSnapshot snapshot() const { return fan_->snapshot(); }
   Fan& fan() { return *fan_; }
   Overlay overlay() const;  // touch points and the last gesture, for the debug layer
@@ -51,6 +54,7 @@ class Table {
   std::function<void(const Gesture&)> on_gesture;
 
  private:
+  void build();
   glm::vec2 to_screen(double nx, double ny) const;
   void handle(std::vector<Gesture>& gestures);
 

@@ -36,14 +36,14 @@ inline PixelBox box_around(glm::vec2 c, float r, int w, int h) {
   return b;
 }
 
-inline constexpr std::uint32_t pack_rgb(Rgb c) {
+inline constexpr std::uint32_t pack_rgb(Colour c) {
   return 0xFF000000u | (std::uint32_t{c.r} << 16) | (std::uint32_t{c.g} << 8) | c.b;
 }
-inline constexpr Rgb unpack_rgb(std::uint32_t p) {
+inline constexpr Colour unpack_rgb(std::uint32_t p) {
   return {static_cast<std::uint8_t>(p >> 16), static_cast<std::uint8_t>(p >> 8),
           static_cast<std::uint8_t>(p)};
 }
-inline Rgb mix(Rgb a, Rgb b, float t) {  // t in [0, 1]
+inline Colour mix(Colour a, Colour b, float t) {  // t in [0, 1]
   auto ch = [t](int x, int y) { return static_cast<std::uint8_t>(x + (y - x) * t + 0.5f); };
   return {ch(a.r, b.r), ch(a.g, b.g), ch(a.b, b.b)};
 }
@@ -63,7 +63,7 @@ class Canvas {
   SDL_Surface* surface() const { return surface_; }
 
   // Blend colour c over pixel (x, y) with coverage a in [0, 1]; (x, y) in range.
-  void blend(int x, int y, Rgb c, float a) {
+  void blend(int x, int y, Colour c, float a) {
     std::uint32_t& p = row(y)[x];
     if (a >= 1.0f) { p = pack_rgb(c); return; }
     if (a <= 0.0f) return;
@@ -93,7 +93,7 @@ class Canvas {
 // Fill the pixels of `box` where the signed distance sdf(x, y) (pixel centres,
 // negative inside) is below zero, antialiased over one pixel.
 template <class Sdf>
-void fill_sdf(Canvas& canvas, PixelBox box, Sdf sdf, Rgb c, float alpha) {
+void fill_sdf(Canvas& canvas, PixelBox box, Sdf sdf, Colour c, float alpha) {
   box.x0 = std::max(box.x0, 0), box.y0 = std::max(box.y0, 0);
   box.x1 = std::min(box.x1, canvas.width() - 1), box.y1 = std::min(box.y1, canvas.height() - 1);
   for (int y = box.y0; y <= box.y1; ++y)

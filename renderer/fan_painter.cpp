@@ -11,18 +11,18 @@ namespace fandeck {
 
 namespace {
 
-constexpr Rgb kBlack{0, 0, 0};
+constexpr Colour kBlack{0, 0, 0};
 constexpr int kMaxDepth = 8;           // sub-blade nesting drawn; deeper is bad input
 constexpr std::size_t kMaxItems = 4096;  // shapes drawn per frame; more is bad input
 
-Rgb to_rgb(const std::array<std::uint8_t, 3>& c) { return {c[0], c[1], c[2]}; }
+Colour to_rgb(const std::array<std::uint8_t, 3>& c) { return {c[0], c[1], c[2]}; }
 
 float smoothstep(float e0, float e1, float x) {
   const float t = std::clamp((x - e0) / (e1 - e0), 0.0f, 1.0f);
   return t * t * (3 - 2 * t);
 }
 
-double luminance(Rgb c) {
+double luminance(Colour c) {
   auto lin = [](std::uint8_t v) {
     const double s = v / 255.0;
     return s <= 0.04045 ? s / 12.92 : std::pow((s + 0.055) / 1.055, 2.4);
@@ -58,14 +58,14 @@ void paint_shadow(Canvas& canvas, const BladeShape& shape, const Style& style) {
 
 struct Rim {
   float inset;
-  Rgb colour;
+  Colour colour;
   float alpha;
 };
 
-void paint_body(Canvas& canvas, const BladeShape& s, Rgb fill, const Style& style, const Rim* rim) {
+void paint_body(Canvas& canvas, const BladeShape& s, Colour fill, const Style& style, const Rim* rim) {
   // Blades get a dark edge; the cover a trim in its rim colour, which also
   // reads against a dark background.
-  const Rgb edge = rim ? mix(fill, rim->colour, rim->alpha * 0.8f)
+  const Colour edge = rim ? mix(fill, rim->colour, rim->alpha * 0.8f)
                        : mix(fill, kBlack, std::clamp(style.outline_alpha, 0.0f, 1.0f));
   const float band = std::max(style.outline_px, 0.0f);
   // Pixels this deep are plain fill: written in one go, no distance needed.
@@ -83,7 +83,7 @@ void paint_body(Canvas& canvas, const BladeShape& s, Rgb fill, const Style& styl
       }
       const float d = s.distance({x + 0.5f, y + 0.5f});
       if (d >= 0.5f) continue;
-      Rgb c = fill;
+      Colour c = fill;
       if (rim) {
         const float t = std::clamp(1.0f - std::abs(d + rim->inset), 0.0f, 1.0f);
         if (t > 0) c = mix(c, rim->colour, t * rim->alpha);
@@ -99,8 +99,8 @@ void paint_body(Canvas& canvas, const BladeShape& s, Rgb fill, const Style& styl
 // blade, turned half a turn when the blade points left so it never reads
 // upside down, shortened with an ellipsis where the taper gets too narrow.
 void paint_label(Canvas& canvas, TextCache& text, const Style& style, const BladeShape& s,
-                 const std::string& label, Rgb fill, bool title) {
-  const Rgb colour = title ? title_colour(style, fill) : label_colour(style, fill);
+                 const std::string& label, Colour fill, bool title) {
+  const Colour colour = title ? title_colour(style, fill) : label_colour(style, fill);
   if (label.empty() || !text.available()) return;
   const float w = s.tip_width();
   const float want = w * (title ? style.title_size_ratio : style.label_size_ratio);
@@ -163,7 +163,7 @@ void paint_rivet(Canvas& canvas, const Style& style, const Rivet& k) {
   fill_sdf(canvas, box_around(c, k.radius, w, h), circle(c, k.radius - 1.2f), style.rivet, 1);
   const glm::vec2 hl = c - glm::vec2{k.radius, k.radius} * 0.3f;
   fill_sdf(canvas, box_around(hl, k.radius * 0.4f + 1, w, h), circle(hl, k.radius * 0.35f),
-           Rgb{255, 255, 255}, 0.55f);
+           Colour{255, 255, 255}, 0.55f);
 }
 
 // One shape in draw order.
@@ -184,21 +184,21 @@ void flatten(const BladeSnapshot& b, const Style& style, int depth, std::vector<
 
 }  // namespace
 
-double contrast_ratio(Rgb a, Rgb b) {
+double contrast_ratio(Colour a, Colour b) {
   const double la = luminance(a), lb = luminance(b);
   return (std::max(la, lb) + 0.05) / (std::min(la, lb) + 0.05);
 }
 
-Rgb label_colour(const Style& style, Rgb fill) {
+Colour label_colour(const Style& style, Colour fill) {
   return contrast_ratio(style.text_dark, fill) >= contrast_ratio(style.text_light, fill) ? style.text_dark
                                                                                           : style.text_light;
 }
 
-Rgb title_colour(const Style& style, Rgb cover) {
+Colour title_colour(const Style& style, Colour cover) {
   return contrast_ratio(style.cover_rim, cover) >= 4.5 ? style.cover_rim : label_colour(style, cover);
 }
 
-Rgb cover_fill(const Style& style, Rgb rgb) {
+Colour cover_fill(const Style& style, Colour rgb) {
   return mix(kBlack, rgb, std::clamp(style.cover_shade, 0.0f, 1.0f));
 }
 
@@ -223,8 +223,8 @@ void paint_fan(Canvas& canvas, TextCache& text, const Style& style, const FanSna
       hidden = items[j].shape && items[j].shape->covers(*it.shape, -0.25f);
     if (hidden) continue;
 
-    const Rgb own = to_rgb(it.blade->rgb);
-    const Rgb fill = it.cover ? cover_fill(style, own) : own;
+    const Colour own = to_rgb(it.blade->rgb);
+    const Colour fill = it.cover ? cover_fill(style, own) : own;
     const Rim rim{style.cover_rim_inset_px, style.cover_rim, style.cover_rim_alpha};
     paint_shadow(canvas, *it.shape, style);
     paint_body(canvas, *it.shape, fill, style, it.cover ? &rim : nullptr);

@@ -19,16 +19,16 @@ void paint_fan(Canvas& canvas, TextCache& text, const Style& style, const FanSna
 
 // The label colour (style.text_dark or text_light) that contrasts more with
 // `fill`, by WCAG relative luminance.
-Rgb label_colour(const Style& style, Rgb fill);
+Colour label_colour(const Style& style, Colour fill);
 
 // The cover title's colour: style.cover_rim where it contrasts enough (4.5:1),
 // else label_colour.
-Rgb title_colour(const Style& style, Rgb cover);
+Colour title_colour(const Style& style, Colour cover);
 
 // WCAG contrast ratio of two colours, 1 to 21.
-double contrast_ratio(Rgb a, Rgb b);
+double contrast_ratio(Colour a, Colour b);
 
 // The cover's fill: its catalogue colour darkened by style.cover_shade.
-Rgb cover_fill(const Style& style, Rgb rgb);
+Colour cover_fill(const Style& style, Colour rgb);
 
 }  // namespace fandeck

@@ -8,15 +8,15 @@ namespace fandeck {
 
 namespace {
 
-constexpr Rgb kBlack{0, 0, 0};
-constexpr Rgb kWhite{255, 255, 255};
+constexpr Colour kBlack{0, 0, 0};
+constexpr Colour kWhite{255, 255, 255};
 constexpr int kHudPx = 15;
 constexpr std::size_t kMaxTouches = 64;  // more is bad input; drawing them all would only hide the fan
 
 auto always(glm::vec2) { return 1.0f; }
 
 // Text with a one-pixel dark shadow so it reads over any blade.
-void shadowed_text(Canvas& canvas, const TextMask& m, glm::vec2 at, Rgb c) {
+void shadowed_text(Canvas& canvas, const TextMask& m, glm::vec2 at, Colour c) {
   draw_text(canvas, m, at + glm::vec2{1, 1}, {1, 0}, kBlack, [](glm::vec2) { return 0.7f; });
   draw_text(canvas, m, at, {1, 0}, c, always);
 }
@@ -64,7 +64,7 @@ void paint_hud(Canvas& canvas, TextCache& text, const Overlay& o) {
            kBlack, 0.55f);
   for (int i = 0; i < 3; ++i)
     if (masks[i]) draw_text(canvas, *masks[i], glm::round(lo + glm::vec2{pad, pad - 2 + line * i}), {1, 0},
-                            Rgb{235, 238, 242}, always);
+                            Colour{235, 238, 242}, always);
 }
 
 }  // namespace

@@ -8,14 +8,14 @@
 
 namespace fandeck {
 
-struct Rgb {
+struct Colour {
   std::uint8_t r = 0, g = 0, b = 0;
-  friend bool operator==(const Rgb&, const Rgb&) = default;
+  friend bool operator==(const Colour&, const Colour&) = default;
 };
 
 struct Style {
-  Rgb background_top{0x30, 0x34, 0x3b};
-  Rgb background_bottom{0x16, 0x18, 0x1c};
+  Colour background_top{0x30, 0x34, 0x3b};
+  Colour background_bottom{0x16, 0x18, 0x1c};
   float vignette = 0.30f;           // darkening at the corners, 0 = none
 
   // Blade outline: a tapered, rounded wedge. Its width at the pivot is this
@@ -31,18 +31,18 @@ struct Style {
   // by an inset line in the rim colour, with a bold title.
   float cover_shade = 0.55f;
   float cover_rim_inset_px = 5.0f;
-  Rgb cover_rim{0xe3, 0xc7, 0x8a};
+  Colour cover_rim{0xe3, 0xc7, 0x8a};
   float cover_rim_alpha = 0.7f;
 
-  Rgb text_dark{0x1c, 0x1e, 0x22};  // label colour: whichever of the two
-  Rgb text_light{0xfb, 0xfa, 0xf6}; // contrasts more with the blade
+  Colour text_dark{0x1c, 0x1e, 0x22};  // label colour: whichever of the two
+  Colour text_light{0xfb, 0xfa, 0xf6}; // contrasts more with the blade
   float label_size_ratio = 0.36f;   // label pixel size / blade tip width
   float title_size_ratio = 0.42f;   // cover title pixel size / cover tip width
   float label_min_px = 9.0f;
   float label_max_px = 42.0f;
 
-  Rgb rivet{0xcf, 0xd3, 0xd9};      // drawn at the pivot of attached blades
-  Rgb touch{0xff, 0xc4, 0x3a};      // overlay touch points
+  Colour rivet{0xcf, 0xd3, 0xd9};      // drawn at the pivot of attached blades
+  Colour touch{0xff, 0xc4, 0x3a};      // overlay touch points
 };
 
 }  // namespace fandeck

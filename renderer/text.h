@@ -60,7 +60,7 @@ class TextCache {
 // along unit vector `dir` (y down, so "down" in the text is dir turned +90 deg).
 // coverage(p) in [0, 1] scales each pixel (1 everywhere for no clipping).
 template <class Coverage>
-void draw_text(Canvas& canvas, const TextMask& m, glm::vec2 origin, glm::vec2 dir, Rgb c,
+void draw_text(Canvas& canvas, const TextMask& m, glm::vec2 origin, glm::vec2 dir, Colour c,
                Coverage coverage) {
   const glm::vec2 down{-dir.y, dir.x};
   const glm::vec2 corners[4] = {origin, origin + dir * float(m.w), origin + down * float(m.h),

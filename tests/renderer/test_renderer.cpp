@@ -36,7 +36,7 @@ std::unique_ptr<Renderer> offscreen(int w = kW, int h = kH, Style style = {}) {
 }
 
 Rgba rgba(std::array<std::uint8_t, 3> c) { return {c[0], c[1], c[2], 255}; }
-Rgba rgba(Rgb c) { return {c.r, c.g, c.b, 255}; }
+Rgba rgba(Colour c) { return {c.r, c.g, c.b, 255}; }
 int luma(Rgba p) { return (p.r * 299 + p.g * 587 + p.b * 114) / 1000; }
 int diff(Rgba a, Rgba b) { return std::abs(a.r - b.r) + std::abs(a.g - b.g) + std::abs(a.b - b.b); }
 
@@ -100,8 +100,8 @@ TEST_CASE("renderer: the cover is drawn on top, in its darkened colour, with a t
   FanSnapshot f = one_blade(sample::blade(0, "", kLinen, {150, 320}, 0, 420, 80));
   f.cover = sample::blade(-1, "", {0x5a, 0x70, 0xa0}, {150, 320}, 0, 420, 80);
   r->draw(f);
-  const Rgb cover = cover_fill(r->style(), Rgb{0x5a, 0x70, 0xa0});
-  CHECK(cover == Rgb{0x32, 0x3e, 0x58});  // 0.55 of the catalogue colour
+  const Colour cover = cover_fill(r->style(), Colour{0x5a, 0x70, 0xa0});
+  CHECK(cover == Colour{0x32, 0x3e, 0x58});  // 0.55 of the catalogue colour
   CHECK(r->read_pixel(250, 320) == rgba(cover));
   CHECK(r->read_pixel(250, 320) != rgba(kLinen));
 
@@ -115,7 +115,7 @@ TEST_CASE("renderer: the cover is drawn on top, in its darkened colour, with a t
 
   f.cover.label = "fandeck";
   r->draw(f);
-  const Rgb ink = title_colour(r->style(), cover);
+  const Colour ink = title_colour(r->style(), cover);
   CHECK(contrast_ratio(ink, cover) >= 4.5);
   int title = 0;
   for (int y = 290; y < 350; ++y)
@@ -126,8 +126,8 @@ TEST_CASE("renderer: the cover is drawn on top, in its darkened colour, with a t
 
 TEST_CASE("renderer: labels are drawn inside their blade in a contrasting colour") {
   const Style style;
-  CHECK(label_colour(style, Rgb{kBlue[0], kBlue[1], kBlue[2]}) == style.text_light);
-  CHECK(label_colour(style, Rgb{kLinen[0], kLinen[1], kLinen[2]}) == style.text_dark);
+  CHECK(label_colour(style, Colour{kBlue[0], kBlue[1], kBlue[2]}) == style.text_light);
+  CHECK(label_colour(style, Colour{kLinen[0], kLinen[1], kLinen[2]}) == style.text_dark);
 
   auto r = offscreen();
   if (r->font_path().empty()) FAIL("no DejaVuSans.ttf found: install fonts-dejavu-core");
@@ -142,7 +142,7 @@ TEST_CASE("renderer: labels are drawn inside their blade in a contrasting colour
 
     b.label = label;
     r->draw(one_blade(b));
-    const Rgb text = label_colour(r->style(), Rgb{colour[0], colour[1], colour[2]});
+    const Colour text = label_colour(r->style(), Colour{colour[0], colour[1], colour[2]});
     const BladeShape shape = *BladeShape::from(b, r->style().pivot_width_ratio);
     int changed = 0, text_coloured = 0;
     for (int y = 0; y < kH; ++y)

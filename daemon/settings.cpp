@@ -1,0 +1,37 @@
+#include "daemon/settings.h"
+
+namespace fandeck {
+
+TableOptions table_options(const Config& c, int width, int height) {
+  TableOptions t;
+  t.width = width;
+  t.height = height;
+  t.calibration = c.touch.calibration;
+  t.catalogue = c.catalogue;
+
+  RecognizerConfig& g = t.gestures;
+  g.touch_slop_mm = c.gestures.touch_slop_mm;
+  g.double_tap_slop_mm = c.gestures.double_tap_distance_mm;
+  g.double_tap_ms = c.gestures.double_tap_interval_ms;
+  g.long_press_ms = c.gestures.long_press_ms;
+  g.min_flick_mm_s = c.gestures.flick_min_speed_mm_s;
+  g.max_flick_mm_s = c.gestures.flick_max_speed_mm_s;
+
+  const FanSettings& f = c.fan;
+  FanParams& p = t.fan;
+  p.ring = {static_cast<float>(f.pivot_x * width), static_cast<float>(f.pivot_y * height)};
+  p.blade_length = static_cast<float>(f.blade_length_px);
+  p.blade_width = static_cast<float>(f.blade_width_px);
+  p.sub_length = static_cast<float>(f.sub_blade_length_px);
+  p.sub_width = static_cast<float>(f.sub_blade_width_px);
+  p.lock_strength = static_cast<float>(f.lock_stiffness);
+  p.reorient_strength = static_cast<float>(f.reorient_stiffness);
+  p.grid_strength = static_cast<float>(f.grid_stiffness);
+  p.grid_s = static_cast<float>(f.grid_arrival_ms) / 1000.0f;
+  p.grid_gap = static_cast<float>(f.grid_spacing_px);
+  p.world.step_hz = f.steps_per_second;
+  p.world.iterations = f.relaxation_iterations;
+  return t;
+}
+
+}  // namespace fandeck
