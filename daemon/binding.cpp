@@ -91,7 +91,11 @@ void Binding::apply(const Gesture& g, glm::vec2 screen) {
       if (part.kind == Part::Kind::blade) fan_.reorient(part.blade, t);
       break;
     case GestureType::long_press:
-      if (part.kind == Part::Kind::cover) fan_.set_grid(!fan_.grid(), t);
+      // Not when the finger is holding the cover for a blade being torn off.
+      if (part.kind == Part::Kind::cover) {
+        auto it = contacts_.find(lead);
+        if (it == contacts_.end() || !it->second.holding) fan_.set_grid(!fan_.grid(), t);
+      }
       break;
     case GestureType::hold2_begin:
       if (part.kind != Part::Kind::cover) break;

@@ -19,6 +19,8 @@ function(fandeck_add_test name)
   catch_discover_tests(${name} TEST_PREFIX "${name}: ")
 endfunction()
 
+add_subdirectory(tools)
+
 # One folder of tests per stage, each owned with its stage.
 foreach(area physics gestures renderer daemon kiosk)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt)
