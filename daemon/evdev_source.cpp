@@ -4,6 +4,8 @@
 #include <libevdev/libevdev.h>
 #include <unistd.h>
 
+#include <time.h>
+
 #include <cerrno>
 #include <cstring>
 
@@ -40,9 +42,21 @@ EvdevSource::EvdevSource(const std::string& node, DecoderOptions options) : node
     ::close(fd_);
     throw InputError(node, std::string("not an evdev device: ") + std::strerror(-rc));
   }
+  // Event times from the monotonic clock, like libinput's: the daemon
+  // steps the fan to CLOCK_MONOTONIC.
+  libevdev_set_clock_id(dev_, CLOCK_MONOTONIC);
   device_ = fandeck::describe(dev_);
   try {
     decoder_ = std::make_unique<MtDecoder>(device_, options);
+    // Fingers already down when we opened the node: the kernel will not
+    // repeat their values, so take them from libevdev's slot state.
+    for (int slot = 0; slot < libevdev_get_num_slots(dev_); ++slot) {
+      const int tid = libevdev_get_slot_value(dev_, static_cast<unsigned>(slot), ABS_MT_TRACKING_ID);
+      if (tid < 0) continue;
+      decoder_->seed_slot(slot, tid, libevdev_get_slot_value(dev_, static_cast<unsigned>(slot), ABS_MT_POSITION_X),
+                          libevdev_get_slot_value(dev_, static_cast<unsigned>(slot), ABS_MT_POSITION_Y),
+                          libevdev_get_slot_value(dev_, static_cast<unsigned>(slot), ABS_MT_TOOL_TYPE) == MT_TOOL_PALM);
+    }
   } catch (...) {
     libevdev_free(dev_);
     ::close(fd_);

@@ -4,6 +4,7 @@
 // (resolution). Comments start with '#'.
 #include <linux/input.h>
 
+#include <algorithm>
 #include <charconv>
 #include <cstring>
 #include <fstream>
@@ -55,6 +56,7 @@ struct Reader {
   bool have_t0 = false;
   long long t0_us = 0;
   long long last_us = 0;
+  int last_event_line = 0;
 
   [[noreturn]] void fail(int line, const std::string& why) {
     throw InputError(path + ":" + std::to_string(line), why);
@@ -88,6 +90,8 @@ struct Reader {
         if (f.empty()) fail(line, "B: needs an event type");
         int type = static_cast<int>(number(line, f[0], 16, 0, max_type, "event type"));
         auto& v = bits[type];
+        if (v.size() + f.size() - 1 > (max_code + 1) / 8)
+          fail(line, "B: bitmask longer than any event type has codes");
         for (std::size_t i = 1; i < f.size(); ++i)
           v.push_back(static_cast<std::uint8_t>(number(line, f[i], 16, 0, 255, "byte")));
         break;
@@ -103,6 +107,8 @@ struct Reader {
         if (f.size() == 6)
           a.resolution = static_cast<std::int32_t>(number(line, f[5], 10, 0, INT32_MAX, "resolution"));
         if (a.maximum < a.minimum) fail(line, "axis maximum below minimum");
+        if (code == ABS_MT_SLOT && (a.minimum != 0 || a.maximum > 255))
+          fail(line, "absurd ABS_MT_SLOT range (slots must count from 0, at most 256)");
         rec.device.abs[code] = a;
         break;
       }
@@ -137,7 +143,9 @@ struct Reader {
       return damaged("bad event value '" + f[3] + "'");
     long long us = sec * 1'000'000 + usec;
     if (!have_t0) { have_t0 = true; t0_us = us; last_us = us; }
-    if (us < last_us) return damaged("timestamp goes backwards");
+    // evemu stamps with CLOCK_REALTIME, which can step back (NTP): time
+    // never runs backwards here, an earlier stamp counts as the previous one.
+    us = std::max(us, last_us);
     last_us = us;
     rec.events.push_back({us - t0_us, static_cast<std::uint16_t>(type),
                           static_cast<std::uint16_t>(code), static_cast<std::int32_t>(value)});
@@ -172,9 +180,13 @@ struct Reader {
       if (tag == 'E') {
         if (!events_allowed) fail(line, "events in a device description file");
         if (!event_line(line, f)) return;
+        last_event_line = line;
       } else if (std::strchr("NIPBALS", tag)) {
         if (!device_allowed) fail(line, "device description in an events-only file (use it as --desc)");
-        if (!rec.events.empty()) fail(line, "device description after the events");
+        if (!rec.events.empty()) {  // a second device, or a pasted file: keep what came before
+          rec.damage = file + ":" + std::to_string(line) + ": device description after the events";
+          return;
+        }
         device_line(line, tag, f, rest);
       } else {
         if (!rec.events.empty()) { rec.damage = file + ":" + std::to_string(line) + ": unrecognised line"; return; }
@@ -182,14 +194,21 @@ struct Reader {
       }
     }
     if (in.bad()) throw InputError(file, "read error");
+    if (events_allowed && !rec.damage && !rec.events.empty()) {
+      const RawEvent& last = rec.events.back();
+      if (!(last.type == EV_SYN && last.code == SYN_REPORT))
+        rec.damage = file + ":" + std::to_string(last_event_line) + ": ends inside a frame (no SYN_REPORT after it)";
+    }
   }
 
   void finish_device(const std::string& desc_file) {
     if (!saw_device) throw InputError(desc_file, "no device description (N:, I:, B:, A: lines)");
     for (auto& [type, bytes] : bits)
       for (std::size_t i = 0; i < bytes.size(); ++i)
-        for (int b = 0; b < 8; ++b)
-          if (bytes[i] & (1u << b)) rec.device.codes[type].insert(static_cast<int>(i * 8 + b));
+        for (int b = 0; b < 8; ++b) {
+          const int code = static_cast<int>(i * 8 + b);
+          if ((bytes[i] & (1u << b)) && (type != EV_ABS || code <= ABS_MAX)) rec.device.codes[type].insert(code);
+        }
     for (std::size_t i = 0; i < props.size(); ++i)
       for (int b = 0; b < 8; ++b)
         if (props[i] & (1u << b)) rec.device.properties.insert(static_cast<int>(i * 8 + b));

@@ -17,7 +17,8 @@ const AbsAxis* DeviceInfo::axis(int code) const {
 int DeviceInfo::slot_count() const {
   const AbsAxis* s = axis(ABS_MT_SLOT);
   if (!s || s->maximum < s->minimum) return 0;
-  return s->maximum - s->minimum + 1;
+  const std::int64_t n = std::int64_t(s->maximum) - s->minimum + 1;
+  return n > 1'000'000 ? 1'000'000 : static_cast<int>(n);  // absurd either way; no overflow
 }
 
 bool DeviceInfo::is_multitouch() const {

@@ -16,6 +16,7 @@
 //     - libinput: ...        (with --with-libinput; ignored)
 #include <linux/input.h>
 
+#include <algorithm>
 #include <fstream>
 #include <sstream>
 
@@ -42,7 +43,9 @@ T scalar(const std::string& path, const YAML::Node& n, const char* what) {
 }
 
 bool is_touch(const YAML::Node& dev) {
-  const YAML::Node abs = dev["evdev"]["absinfo"];
+  const YAML::Node evdev = dev["evdev"];
+  if (!evdev.IsMap()) return false;
+  const YAML::Node abs = evdev["absinfo"];
   if (!abs || !abs.IsMap()) return false;
   for (auto it : abs) {
     int code = -1;
@@ -52,8 +55,9 @@ bool is_touch(const YAML::Node& dev) {
   return false;
 }
 
-DeviceInfo read_device(const std::string& path, const YAML::Node& evdev) {
-  if (!evdev || !evdev.IsMap()) throw InputError(where(path, evdev), "device has no evdev section");
+DeviceInfo read_device(const std::string& path, const YAML::Node& dev) {
+  const YAML::Node evdev = dev["evdev"];
+  if (!evdev || !evdev.IsMap()) throw InputError(where(path, dev), "device has no evdev map");
   DeviceInfo d;
   if (evdev["name"]) d.name = evdev["name"].as<std::string>("");
   if (const YAML::Node id = evdev["id"]) {
@@ -92,6 +96,8 @@ DeviceInfo read_device(const std::string& path, const YAML::Node& evdev) {
       if (v.size() == 5) a.resolution = scalar<std::int32_t>(path, v[4], "resolution");
       if (a.maximum < a.minimum) throw InputError(where(path, v), "axis maximum below minimum");
       if (a.resolution < 0) throw InputError(where(path, v), "negative resolution");
+      if (code == ABS_MT_SLOT && (a.minimum != 0 || a.maximum > 255))
+        throw InputError(where(path, v), "absurd ABS_MT_SLOT range (slots must count from 0, at most 256)");
       d.abs[code] = a;
       d.codes[EV_ABS].insert(code);
     }
@@ -104,16 +110,24 @@ DeviceInfo read_device(const std::string& path, const YAML::Node& evdev) {
 }
 
 // Reads the events; the first bad one stops reading and sets the damage.
-void read_events(const std::string& path, const YAML::Node& events, Recording& rec) {
+// `max_events` bounds what a file of this size can honestly hold: YAML
+// aliases could otherwise expand a small file into billions of events.
+void read_events(const std::string& path, const YAML::Node& events, Recording& rec, std::size_t max_events) {
   if (!events) return;
   if (!events.IsSequence()) throw InputError(where(path, events), "events must be a list");
   bool have_t0 = false;
   long long t0 = 0, last = 0;
+  int last_line = 0;
   for (auto block : events) {
     const YAML::Node evdev = block.IsMap() ? block["evdev"] : YAML::Node();
     if (!evdev) continue;  // libinput: / hid: blocks carry no evdev events
     if (!evdev.IsSequence()) { rec.damage = where(path, evdev) + ": evdev events must be a list"; return; }
     for (auto e : evdev) {
+      if (rec.events.size() >= max_events) {
+        rec.damage = where(path, e) + ": more events than the file can hold (YAML aliases?)";
+        return;
+      }
+      int line = e.Mark().line + 1;
       try {
         if (!e.IsSequence() || e.size() != 5)
           throw InputError(where(path, e), "event must be [sec, usec, type, code, value]");
@@ -128,8 +142,9 @@ void read_events(const std::string& path, const YAML::Node& events, Recording& r
           throw InputError(where(path, e), "event type or code out of range");
         long long us = sec * 1'000'000 + usec;
         if (!have_t0) { have_t0 = true; t0 = last = us; }
-        if (us < last) throw InputError(where(path, e), "timestamp goes backwards");
+        us = std::max(us, last);  // time never runs backwards (see evemu.cpp)
         last = us;
+        last_line = line;
         rec.events.push_back({us - t0, static_cast<std::uint16_t>(type),
                               static_cast<std::uint16_t>(code), value});
       } catch (const InputError& err) {
@@ -138,9 +153,11 @@ void read_events(const std::string& path, const YAML::Node& events, Recording& r
       }
     }
   }
+  if (!rec.events.empty() && !(rec.events.back().type == EV_SYN && rec.events.back().code == SYN_REPORT))
+    rec.damage = path + ":" + std::to_string(last_line) + ": ends inside a frame (no SYN_REPORT after it)";
 }
 
-Recording parse(const std::string& path, const YAML::Node& root) {
+Recording parse(const std::string& path, const YAML::Node& root, std::size_t max_events) {
   if (!root.IsMap()) throw InputError(path + ":1", "not a libinput recording (expected a YAML map)");
   const YAML::Node version = root["version"];
   if (!version) throw InputError(path + ":1", "no 'version' key: not a libinput recording");
@@ -159,8 +176,8 @@ Recording parse(const std::string& path, const YAML::Node& root) {
   Recording rec;
   rec.path = path;
   rec.format = RecordingFormat::libinput_record;
-  rec.device = read_device(path, dev["evdev"]);
-  read_events(path, dev["events"], rec);
+  rec.device = read_device(path, dev);
+  read_events(path, dev["events"], rec, max_events);
   return rec;
 }
 
@@ -177,18 +194,22 @@ Recording read_libinput_record(const std::string& path) {
     throw InputError(path + ":" + std::to_string(line), "binary data, not a libinput recording");
   }
   try {
-    return parse(path, YAML::Load(text));
+    return parse(path, YAML::Load(text), text.size() / 8 + 16);
   } catch (const YAML::ParserException& e) {
     // Truncated or damaged YAML: parse the part before the damage, so a
     // recording cut off mid-write still yields its events.
     std::string reason = path + ":" + std::to_string(e.mark.line + 1) + ": " + e.msg;
-    std::size_t cut = 0;
-    for (int l = 0; l < e.mark.line && cut != std::string::npos; ++l) cut = text.find('\n', cut) + 1;
-    if (e.mark.line > 0 && cut != std::string::npos && cut > 0) {
+    // yaml-cpp may name the line after the damage (an unclosed list is
+    // noticed at the end of the file): step back a few lines until the rest
+    // parses.
+    for (int keep = e.mark.line; keep > 0 && keep >= e.mark.line - 8; --keep) {
+      std::size_t cut = 0;
+      for (int l = 0; l < keep && cut != std::string::npos; ++l) cut = text.find('\n', cut) + 1;
+      if (cut == std::string::npos || cut == 0) break;
       try {
-        Recording rec = parse(path, YAML::Load(text.substr(0, cut)));
+        Recording rec = parse(path, YAML::Load(text.substr(0, cut)), text.size() / 8 + 16);
         if (!rec.events.empty()) {
-          if (!rec.damage) rec.damage = reason;
+          rec.damage = reason;
           return rec;
         }
       } catch (const YAML::Exception&) {

@@ -6,6 +6,7 @@
 
 #include <iosfwd>
 #include <map>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -20,9 +21,9 @@ namespace fandeck {
 class LibinputSource : public TouchSource {
  public:
   // Seat backend (udev); throws std::runtime_error if libinput cannot start.
-  explicit LibinputSource(const std::string& seat = "seat0");
+  explicit LibinputSource(const std::string& seat = "seat0", SurfaceSize fallback_mm = {});
   // Path backend on the given nodes.
-  explicit LibinputSource(const std::vector<std::string>& nodes);
+  explicit LibinputSource(const std::vector<std::string>& nodes, SurfaceSize fallback_mm = {});
   ~LibinputSource() override;
 
   int fd() const override;
@@ -38,14 +39,20 @@ class LibinputSource : public TouchSource {
     bool changed = false;
   };
   void flush(std::int64_t t_us, std::vector<TouchFrame>& out);
+  void end_touches(::libinput_device* device, std::int32_t seat_slot, bool cancelled);
 
-  ::udev* udev_ = nullptr;
-  ::libinput* li_ = nullptr;
+  struct UdevUnref { void operator()(::udev* u) const; };
+  struct LibinputUnref { void operator()(::libinput* l) const; };
+  std::unique_ptr<::udev, UdevUnref> udev_;        // released even when a constructor throws
+  std::unique_ptr<::libinput, LibinputUnref> li_;
   std::string seat_;
   std::map<::libinput_device*, std::string> devices_;  // touch devices present
   std::map<std::int32_t, Touch> touches_;               // by seat slot
   std::vector<Contact> ended_;
   SurfaceSize surface_{};
+  SurfaceSize fallback_mm_{};   // for devices without a resolution (libinput has no size)
+  bool sized_ = false;          // surface_ came from libinput_device_get_size
+  std::int64_t last_t_us_ = 0;
   std::int32_t next_id_ = 0;
 };
 

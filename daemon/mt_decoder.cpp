@@ -10,6 +10,7 @@ namespace fandeck {
 namespace {
 
 constexpr double nominal_diagonal_mm = 609.6;  // 24 inches
+constexpr int max_slots = 256;                 // the kernel's input_mt allows far fewer
 
 bool is_touch_event(const RawEvent& ev) {
   if (ev.type == EV_ABS)
@@ -30,12 +31,16 @@ MtDecoder::MtDecoder(const DeviceInfo& device, DecoderOptions options)
   multitouch_ = device.is_multitouch();
   const AbsAxis* x = device.axis(multitouch_ ? ABS_MT_POSITION_X : ABS_X);
   const AbsAxis* y = device.axis(multitouch_ ? ABS_MT_POSITION_Y : ABS_Y);
+  const std::string who = !options.source.empty() ? options.source : device.name.empty() ? "device" : device.name;
+  if (device.slot_count() > max_slots)
+    throw InputError(who, "absurd ABS_MT_SLOT range (" + std::to_string(device.slot_count()) + " slots)");
   if (!x || !y)
     throw InputError(!options.source.empty() ? options.source : device.name.empty() ? "device" : device.name,
                      "not a touch device: no ABS_MT_POSITION_X/Y or ABS_X/Y axes");
   ax_ = *x;
   ay_ = *y;
-  double wu = std::max(1, ax_.maximum - ax_.minimum), hu = std::max(1, ay_.maximum - ay_.minimum);
+  // In double: a full int32 axis range does not fit an int.
+  const double wu = std::max(1.0, double(ax_.maximum) - ax_.minimum), hu = std::max(1.0, double(ay_.maximum) - ay_.minimum);
   int rx = ax_.resolution, ry = ay_.resolution;
   if (rx <= 0 && ry > 0) rx = ry;  // one axis known: assume square units
   if (ry <= 0 && rx > 0) ry = rx;
@@ -56,6 +61,7 @@ MtDecoder::MtDecoder(const DeviceInfo& device, DecoderOptions options)
     nslots = ProtocolA::slots;
   } else if (multitouch_) {
     nslots = std::max(1, device.slot_count());
+    if (const AbsAxis* slot = device.axis(ABS_MT_SLOT)) current_slot_ = slot->value;  // EVIOCGABS
   }
   slots_.resize(static_cast<std::size_t>(nslots));
 }
@@ -64,22 +70,30 @@ MtDecoder::~MtDecoder() = default;
 
 std::optional<TouchFrame> MtDecoder::feed(const RawEvent& ev) {
   if (!protocol_a_) return feed_slotted(ev);
-  // Protocol A: a drop loses part of a frame; the next full frame tells the
-  // truth again, so the damaged one is simply kept from mtdev.
+  // Protocol A: a frame goes to mtdev only once complete, so a drop
+  // (which loses part of one) keeps all of it out; the next full frame
+  // tells the truth again.
   if (ev.type == EV_SYN && ev.code == SYN_DROPPED) {
     dropping_ = true;
     ++dropped_frames_;
+    frame_a_.clear();
     return std::nullopt;
   }
+  const bool report = ev.type == EV_SYN && ev.code == SYN_REPORT && ev.value == 0;
   if (dropping_) {
-    if (ev.type == EV_SYN && ev.code == SYN_REPORT && ev.value == 0) dropping_ = false;
+    if (report) dropping_ = false;
     return std::nullopt;
   }
-  // A protocol-A frame lists every contact, moved or not; mtdev passes on
-  // only changes, so remember that the device did report touches.
-  if (ev.type == EV_SYN && ev.code == SYN_MT_REPORT) touch_data_ = true;
+  frame_a_.push_back(ev);
+  if (!report) return std::nullopt;
   converted_.clear();
-  protocol_a_->put(ev, converted_);
+  for (const RawEvent& e : frame_a_) {
+    // A protocol-A frame lists every contact, moved or not; mtdev passes
+    // on only changes, so remember that the device did report touches.
+    if (e.type == EV_SYN && e.code == SYN_MT_REPORT) touch_data_ = true;
+    protocol_a_->put(e, converted_);
+  }
+  frame_a_.clear();
   std::optional<TouchFrame> frame;
   bool reported = false;
   for (const RawEvent& b : converted_) {
@@ -88,27 +102,38 @@ std::optional<TouchFrame> MtDecoder::feed(const RawEvent& ev) {
   }
   // mtdev swallows a frame in which nothing changed; the device still said
   // its contacts were there.
-  if (!reported && ev.type == EV_SYN && ev.code == SYN_REPORT && ev.value == 0)
-    frame = feed_slotted(ev);
+  if (!reported) frame = feed_slotted(ev);
   return frame;
 }
 
 std::optional<TouchFrame> MtDecoder::feed_slotted(const RawEvent& ev) {
+  // The kernel's slot selection survives a drop even where values do not:
+  // follow ABS_MT_SLOT through the damaged frame, or the next events land
+  // in the wrong slot.
+  auto follow_slot = [this](const RawEvent& e) {
+    if (e.type == EV_ABS && e.code == ABS_MT_SLOT) current_slot_ = e.value;
+  };
   if (ev.type == EV_SYN && ev.code == SYN_DROPPED) {
     dropping_ = true;
     ++dropped_frames_;
+    for (const RawEvent& e : pending_) follow_slot(e);
     pending_.clear();
     return std::nullopt;
   }
   if (!(ev.type == EV_SYN && ev.code == SYN_REPORT)) {
-    if (!dropping_) pending_.push_back(ev);
+    if (dropping_)
+      follow_slot(ev);
+    else
+      pending_.push_back(ev);
     return std::nullopt;
   }
   if (ev.value != 0) return std::nullopt;  // autorepeat reports: not a touch frame
   if (dropping_) {
     dropping_ = false;
     pending_.clear();
-    for (Slot& s : slots_) s.lost = s.active;
+    // Any slot may now hold a finger we never saw land: data on it without
+    // a new tracking id starts a contact.
+    for (Slot& s : slots_) s.lost = true;
     return cancel_all(ev.t_us);
   }
   for (const RawEvent& e : pending_) {
@@ -121,7 +146,9 @@ std::optional<TouchFrame> MtDecoder::feed_slotted(const RawEvent& ev) {
   // way it is touching now.
   for (std::size_t i = 0; multitouch_ && i < slots_.size(); ++i) {
     Slot& s = slots_[i];
-    if (s.moved && !s.active && (!s.seen_tracking || s.lost)) {
+    // ... but only once both coordinates are known: a position half lost
+    // in a drop is no position.
+    if (s.moved && !s.active && (!s.seen_tracking || s.lost) && s.known_x && s.known_y) {
       std::int32_t tid = s.lost ? s.tracking_id : -1;
       s.lost = false;
       begin(static_cast<int>(i), tid);
@@ -129,6 +156,17 @@ std::optional<TouchFrame> MtDecoder::feed_slotted(const RawEvent& ev) {
     s.moved = false;
   }
   return emit(ev.t_us);
+}
+
+void MtDecoder::seed_slot(int slot, std::int32_t tracking_id, std::int32_t x, std::int32_t y, bool palm) {
+  if (slot < 0 || slot >= static_cast<int>(slots_.size())) return;
+  Slot& s = slots_[static_cast<std::size_t>(slot)];
+  s.x = x;
+  s.y = y;
+  s.known_x = s.known_y = true;
+  s.palm = palm;
+  s.seen_tracking = true;
+  if (tracking_id >= 0 && !s.active) begin(slot, tracking_id);
 }
 
 std::optional<TouchFrame> MtDecoder::cancel_all(std::int64_t t_us) {
@@ -177,6 +215,7 @@ void MtDecoder::apply_slotted(const RawEvent& ev) {
     case ABS_MT_POSITION_X:
     case ABS_MT_POSITION_Y:
       (ev.code == ABS_MT_POSITION_X ? s.x : s.y) = ev.value;
+      (ev.code == ABS_MT_POSITION_X ? s.known_x : s.known_y) = true;
       s.moved = true;
       break;
     case ABS_MT_TOOL_TYPE:
@@ -216,8 +255,7 @@ void MtDecoder::end(int slot, bool cancelled) {
   Slot& s = slots_[static_cast<std::size_t>(slot)];
   ended_.push_back({slot, s, cancelled});
   s.active = false;
-  s.began = false;
-  s.palm = false;
+  s.began = false;  // the tool type stays: the kernel sends it again only when it changes
   touch_data_ = true;
 }
 
@@ -229,12 +267,12 @@ Contact MtDecoder::contact(int slot, const Slot& s, ContactState state) const {
   c.palm = s.palm;
   c.x = s.x;
   c.y = s.y;
-  double cx = std::clamp(s.x, ax_.minimum, ax_.maximum) - ax_.minimum;
-  double cy = std::clamp(s.y, ay_.minimum, ay_.maximum) - ay_.minimum;
+  const double cx = double(std::clamp(s.x, ax_.minimum, ax_.maximum)) - ax_.minimum;
+  const double cy = double(std::clamp(s.y, ay_.minimum, ay_.maximum)) - ay_.minimum;
   c.x_mm = cx * mm_per_x_;
   c.y_mm = cy * mm_per_y_;
-  c.nx = ax_.maximum > ax_.minimum ? clamp01(cx / (ax_.maximum - ax_.minimum)) : 0;
-  c.ny = ay_.maximum > ay_.minimum ? clamp01(cy / (ay_.maximum - ay_.minimum)) : 0;
+  c.nx = ax_.maximum > ax_.minimum ? clamp01(cx / (double(ax_.maximum) - ax_.minimum)) : 0;
+  c.ny = ay_.maximum > ay_.minimum ? clamp01(cy / (double(ay_.maximum) - ay_.minimum)) : 0;
   return c;
 }
 

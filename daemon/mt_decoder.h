@@ -53,6 +53,9 @@ class MtDecoder {
 
   // Ends every contact as cancelled (device gone); the frame, if any was down.
   std::optional<TouchFrame> cancel_all(std::int64_t t_us);
+  // A live device opened mid-touch: what its slot already holds (libevdev's
+  // slot values). The contact is listed as landing in the next frame.
+  void seed_slot(int slot, std::int32_t tracking_id, std::int32_t x, std::int32_t y, bool palm);
   // Forgets the events of the frame being received (libevdev dropped it).
   void discard_partial_frame() { pending_.clear(); }
 
@@ -68,6 +71,7 @@ class MtDecoder {
     bool seen_tracking = false;  // a tracking id event ever arrived here
     bool lost = false;           // cancelled by a drop, kernel id unknown
     bool moved = false;          // position data in the current frame
+    bool known_x = false, known_y = false;  // a value ever arrived (or was read)
     std::int32_t tracking_id = -1;
     std::int32_t contact_id = 0;
     std::int32_t x = 0, y = 0;
@@ -94,6 +98,7 @@ class MtDecoder {
   bool multitouch_ = false;
   std::unique_ptr<ProtocolA> protocol_a_;
   std::vector<RawEvent> converted_;
+  std::vector<RawEvent> frame_a_;  // protocol A: the frame being received
   std::vector<Slot> slots_;
   std::vector<Ended> ended_;
   std::vector<RawEvent> pending_;  // the frame being received

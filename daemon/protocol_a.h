@@ -15,7 +15,7 @@ namespace fandeck {
 
 class ProtocolA {
  public:
-  static constexpr int slots = 16;  // mtdev tracks up to 32; a table needs fewer
+  static constexpr int slots = 32;  // all mtdev tracks (DIM_FINGER); a big table reports 20 to 40
 
   explicit ProtocolA(const DeviceInfo& device);
   ~ProtocolA();

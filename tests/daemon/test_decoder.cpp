@@ -3,6 +3,7 @@
 #include <linux/input.h>
 
 #include <catch2/catch.hpp>
+#include <cmath>
 
 #include "trace_util.h"
 
@@ -213,4 +214,61 @@ TEST_CASE("a flood of random events never breaks the decoder") {
     }
     CHECK(frames > 1000);
   }
+}
+
+TEST_CASE("a slot keeps its tool type: a palm landing again is still a palm") {
+  auto f = decode_file(trace("synthetic/palm-reused-slot.evemu"));
+  REQUIRE(f.size() == 3);
+  check_frame(f[0], 0, {{10, 0, down, 100, 100, true}});
+  check_frame(f[1], 10000, {{10, 0, up, 100, 100, true}});
+  check_frame(f[2], 20000, {{11, 0, down, 200, 100, true}});
+}
+
+TEST_CASE("SYN_DROPPED: the slot selection survives the drop; half-known positions wait") {
+  auto f = decode_file(trace("synthetic/syn-dropped-slot.evemu"));
+  REQUIRE(f.size() == 3);
+  check_frame(f[0], 0, {{10, 0, down, 100, 100}});
+  check_frame(f[1], 10000, {{10, 0, up, 100, 100, false, true}});
+  // X=510 went to slot 1 (no Y ever known: not reported); slot 0 came back.
+  check_frame(f[2], 30000, {{10, 0, down, 120, 100}});
+}
+
+TEST_CASE("protocol A: a dropped frame never reaches mtdev") {
+  auto f = decode_file(trace("synthetic/protocol-a-dropped.evemu"));
+  REQUIRE(f.size() == 3);
+  for (const TouchFrame& fr : f) {
+    REQUIRE(fr.contacts.size() == 1);
+    CHECK(fr.contacts[0].x < 200);  // nothing from the damaged frame's (900, 900)
+  }
+  CHECK(f[2].contacts[0].x == 120);
+}
+
+TEST_CASE("protocol A: twenty contacts at once are all tracked") {
+  auto f = decode_file(trace("synthetic/protocol-a-20-contacts.evemu"));
+  REQUIRE(f.size() == 3);
+  CHECK(f[0].contacts.size() == 20);
+  CHECK(f[1].contacts.size() == 20);
+  for (std::size_t k = 0; k < 20; ++k) CHECK(f[1].contacts[k].x == static_cast<int>(43 + 45 * k));
+}
+
+TEST_CASE("absurd axes: a full int32 range and a single-value axis") {
+  auto f = decode_file(trace("synthetic/extreme-axes.evemu"));
+  REQUIRE(f.size() == 2);
+  const Contact& c = f[0].contacts[0];
+  CHECK(c.nx == Approx(0.5).margin(1e-6));
+  CHECK(c.ny == 0);
+  CHECK(std::isfinite(c.x_mm));
+  CHECK(c.x_mm > 0);
+  CHECK(c.y_mm == 0);
+}
+
+TEST_CASE("a live device opened mid-touch: seeded slots land in the next frame") {
+  Recording rec = read_recording(trace("synthetic/tracking-reuse.evemu"));
+  MtDecoder d(rec.device);
+  d.seed_slot(1, 42, 300, 200, false);
+  d.feed({0, EV_ABS, ABS_MT_SLOT, 1});
+  d.feed({0, EV_ABS, ABS_MT_POSITION_X, 310});
+  auto f = d.feed({0, EV_SYN, SYN_REPORT, 0});
+  REQUIRE(f);
+  check_frame(*f, 0, {{42, 1, down, 310, 200}});
 }

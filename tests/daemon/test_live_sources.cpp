@@ -8,6 +8,7 @@
 #include <unistd.h>
 
 #include <catch2/catch.hpp>
+#include <cmath>
 #include <iostream>
 
 #include "daemon/evdev_source.h"
@@ -73,10 +74,15 @@ TEST_CASE("live sources decode a replayed recording like the file reader") {
   for (const RawEvent& e : rec.events) libevdev_uinput_write_event(ui, e.type, e.code, e.value);
   auto want = touches(decode_all(rec.device, rec.events));
   CHECK(touches(drain(evdev, 300)) == want);
-  auto from_li = drain(li, 300);
-  std::size_t li_contacts = 0;
-  for (auto& f : from_li) li_contacts += f.contacts.size();
-  CHECK(li_contacts == want.size());
+  // libinput has no device units: compare slots, states and positions
+  // normalised (to the pixel of an 800x480 screen).
+  auto norm = [](const std::vector<TouchFrame>& frames) {
+    std::vector<std::tuple<int, ContactState, long, long>> out;
+    for (auto& f : frames)
+      for (auto& c : f.contacts) out.emplace_back(c.slot, c.state, std::lround(c.nx * 799), std::lround(c.ny * 479));
+    return out;
+  };
+  CHECK(norm(drain(li, 300)) == norm(decode_all(rec.device, rec.events)));
   libevdev_uinput_destroy(ui);
   libevdev_free(dev);
 }

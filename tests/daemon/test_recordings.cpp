@@ -119,6 +119,37 @@ TEST_CASE("malformed recordings: path:line: reason") {
   CHECK(error_of(trace("does-not-exist.evemu")) == trace("does-not-exist.evemu") + ": cannot open file");
 }
 
+TEST_CASE("hostile descriptions are refused with path:line") {
+  auto t = [](const char* n) { return trace(std::string("synthetic/") + n); };
+  CHECK(error_of(t("bad-slot-range.evemu")) ==
+        t("bad-slot-range.evemu") + ":14: absurd ABS_MT_SLOT range (slots must count from 0, at most 256)");
+  CHECK(error_of(t("bad-bitmask.evemu")) == t("bad-bitmask.evemu") + ":16: B: bitmask longer than any event type has codes");
+}
+
+TEST_CASE("YAML aliases cannot blow a small file up into billions of events") {
+  Recording r = read_recording(trace("synthetic/bad-alias.yaml"));
+  REQUIRE(r.damage);
+  CHECK_THAT(*r.damage, Catch::Contains("more events than the file can hold"));
+  CHECK(r.events.size() < 20000);  // bounded by the file's size, not 150 000
+}
+
+TEST_CASE("a recording that ends inside a frame says so; a clock stepping back is survived") {
+  Recording r = read_recording(trace("synthetic/ends-inside-frame.evemu"));
+  REQUIRE(r.damage);
+  CHECK(*r.damage == trace("synthetic/ends-inside-frame.evemu") + ":51: ends inside a frame (no SYN_REPORT after it)");
+  Recording b = read_recording(trace("synthetic/clock-step-back.evemu"));
+  CHECK_FALSE(b.damage);
+  for (std::size_t i = 1; i < b.events.size(); ++i) REQUIRE(b.events[i].t_us >= b.events[i - 1].t_us);
+  CHECK(decode_all(b.device, b.events).size() == 8);
+}
+
+TEST_CASE("YAML cut at a line end is recovered up to the damage") {
+  Recording r = read_recording(trace("synthetic/truncated-line-end.yaml"));
+  REQUIRE(r.damage);
+  CHECK(r.events.size() == 9);
+  CHECK(decode_all(r.device, r.events).size() == 2);  // the landing and the move
+}
+
 TEST_CASE("damaged recordings keep the events before the damage") {
   auto t = [](const char* n) { return trace(std::string("synthetic/") + n); };
   Recording a = read_recording(t("bad-truncated.evemu"));
@@ -151,30 +182,36 @@ TEST_CASE("arbitrary bytes never crash a reader") {
   std::ifstream in(base);
   std::stringstream buf;
   buf << in.rdbuf();
-  const std::string good = buf.str();
+  // The same trace in both formats, so both readers and the decoder behind
+  // them see damaged versions of a real touch recording.
+  std::ostringstream yaml;
+  write_libinput_record(read_recording(base), yaml);
+  const std::string good[] = {buf.str(), yaml.str()};
+  const char* ext[] = {".evemu", ".yaml"};
   std::string path = "/tmp/fandeck-fuzz-" + std::to_string(::getpid());
+  std::size_t decoded = 0;
   for (int round = 0; round < 300; ++round) {
-    std::string text = good;
-    for (int k = 0; k < 1 + round % 20; ++k) text[next() % text.size()] = static_cast<char>(next() & 0xff);
-    if (round % 3 == 0) text.resize(next() % text.size());
-    for (const char* ext : {".evemu", ".yaml"}) {
-      std::string p = path + ext;
+    for (int k = 0; k < 2; ++k) {
+      std::string text = good[k];
+      for (int n = 0; n < 1 + round % 20; ++n) text[next() % text.size()] = static_cast<char>(next() & 0xff);
+      if (round % 3 == 0) text.resize(next() % text.size());
+      const std::string p = path + ext[k];
       {
         std::ofstream out(p, std::ios::binary);
-        if (std::string(ext) == ".yaml") out << "version: 1\ndevices:\n- evdev: {codes: {3: [0]}}\n  events:\n  - evdev:\n";
         out << text;
       }
       try {
         Recording r = read_recording(p);
         DecoderOptions opt;
         opt.source = p;
-        decode_all(r.device, r.events, opt);
+        decoded += decode_all(r.device, r.events, opt).size();
       } catch (const InputError& e) {
         CHECK_THAT(std::string(e.what()), Catch::StartsWith(p));
       }
       std::remove(p.c_str());
     }
   }
+  CHECK(decoded > 200);  // many damaged files still decode up to their damage
 }
 
 TEST_CASE("fandeck frames: JSON lines, exit 0; bad input exits 2 with path:line") {

@@ -134,7 +134,10 @@ TEST_CASE("real traces: libinput analyze touch-down-state agrees on every frame"
     REQUIRE(r.status == 0);
     auto theirs = parse_peer(r.out);
     REQUIRE(theirs.size() >= 2);
-    auto ours = fandeck::test::slot_states(decode_all(rec.device, rec.events), rec.device.slot_count());
+    // Ours: the original recording through MtDecoder (protocol A through
+    // its own mtdev path, not the converted file the peer reads).
+    Recording original = read_recording(trace(f.file), desc_of(f));
+    auto ours = fandeck::test::slot_states(decode_all(original.device, original.events), rec.device.slot_count());
     // The peer prints the slots it saw used (at least 5); compare those.
     const std::size_t cols = theirs.front().second.size();
     for (auto& [t, down] : ours) {
