@@ -1,5 +1,6 @@
 #include "daemon/recording.h"
 
+#include <filesystem>
 #include <fstream>
 
 namespace fandeck {
@@ -26,7 +27,16 @@ bool looks_like_libinput_record(const std::string& path) {
 
 }  // namespace
 
+// Hours of touch data fit in far less; a bigger file is not a recording
+// worth parsing into memory (yaml-cpp holds the whole document).
+constexpr std::uintmax_t max_recording_bytes = 64u << 20;
+
 Recording read_recording(const std::string& path, const std::string& desc_path) {
+  std::error_code ec;
+  const auto size = std::filesystem::file_size(path, ec);
+  if (!ec && size > max_recording_bytes)
+    throw InputError(path, "too large for a recording (" + std::to_string(size >> 20) + " MiB; at most " +
+                               std::to_string(max_recording_bytes >> 20) + " MiB)");
   if (desc_path.empty() && looks_like_libinput_record(path))
     return read_libinput_record(path);
   return read_evemu(path, desc_path);
