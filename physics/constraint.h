@@ -69,6 +69,7 @@ struct AngleRange {
   // current sweep direction is treated as immovable, so a push travels down a
   // whole chain of ordered blades in one sweep instead of fading by half per
   // link; alternate sweeps (odd iterations) carry pushes the other way.
+  // Sides of very different mass (over 4x) are weighted by mass as usual.
   bool shock = false;
   // Derived by World::refresh(): mid-range direction and half-width, so the
   // solver tests containment with products only, and the bounds' directions

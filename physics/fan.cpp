@@ -43,7 +43,8 @@ Fan::Fan(Catalogue catalogue, FanParams params)
   cover_body_ = add_blade_body(P.ring, c0, P.blade_length, P.cover_inverse_mass);
   ring_ = world_.body(cover_body_).first;
   cover_tip_ = ring_ + 1;
-  open_ = world_.add_scalar(1, 1);
+  world_.set_inverse_mass(ring_, P.ring_inverse_mass);
+  open_ = world_.add_scalar(1, 1, 0, 1);
   blades_.resize(cat_.categories.size());
   for (std::size_t i = 0; i < blades_.size(); ++i) {
     Blade& b = blades_[i];
@@ -51,7 +52,7 @@ Fan::Fan(Catalogue catalogue, FanParams params)
     b.body = add_blade_body(P.ring, a, P.blade_length, P.blade_inverse_mass);
     b.pivot = world_.body(b.body).first;
     b.tip = b.pivot + 1;
-    b.bloom = world_.add_scalar(0, 1);
+    b.bloom = world_.add_scalar(0, 1, 0, 1);
     const glm::vec2 hinge = P.ring + P.sub_hinge * P.blade_length * unit_at(a);
     for (std::size_t j = 0; j < cat_.categories[i].subs.size(); ++j)
       b.sub_body.push_back(add_blade_body(hinge, a, P.sub_length, P.sub_inverse_mass));
@@ -62,16 +63,17 @@ Fan::Fan(Catalogue catalogue, FanParams params)
     for (int s : b.sub_body)
       world_.add(Pivot{.p = world_.body(s).first, .a = b.pivot, .b = b.tip, .t = P.sub_hinge});
   }
+  // Table friction: the idle cover stays where it was put (solved before the
+  // ordering, so a blade dragged round can still carry the fan with it).
+  for (int k = 0; k < 2; ++k)
+    anchor_[k] = world_.add(PointGoal{.p = ring_ + k, .goal = world_.x(ring_ + k)}, Stiffness::settle(0.05f));
   // Open state and blooms: custom scalars that drift to their goals.
   const Stiffness drift = Stiffness::settle(P.drift_s);
-  world_.add(ScalarRange{.s = open_, .lo = 0, .hi = 1});
   open_goal_ = world_.add(ScalarGoal{.s = open_, .goal = 1}, drift);
-  for (Blade& b : blades_) {
-    world_.add(ScalarRange{.s = b.bloom, .lo = 0, .hi = 1});
-    b.bloom_goal = world_.add(ScalarGoal{.s = b.bloom, .goal = 0}, drift);
-  }
-  // The ordering force field and the spread springs, both scaled by the open
-  // state (bloom for sub-blades). Category pairs are linked by relink().
+  for (Blade& b : blades_) b.bloom_goal = world_.add(ScalarGoal{.s = b.bloom, .goal = 0}, drift);
+  // The ordering force field between neighbours, and spread springs holding
+  // each blade at its slot from the cover (sub-blade: from its blade), both
+  // scaled by the open state (bloom). Category blades are linked by relink().
   const Stiffness spread = Stiffness::spring(P.spread_hz, P.spread_zeta);
   auto order = [&](int p, int q, int r0, int r1, int s, float mn, float mx) {
     return world_.add(AngleRange{.p = p, .q = q, .r0 = r0, .r1 = r1, .lo = 0, .hi = rad(P.closed_deg),
@@ -86,19 +88,19 @@ Fan::Fan(Catalogue catalogue, FanParams params)
     b.order = order(b.pivot, b.tip, ring_, cover_tip_, open_, P.min_deg, P.max_deg);
     b.spread = spring(b.pivot, b.tip, ring_, cover_tip_, open_, P.open_deg);
     int r0 = b.pivot;
-    for (int s : b.sub_body) {
-      const int q = world_.body(s).first;
+    for (std::size_t j = 0; j < b.sub_body.size(); ++j) {
+      const int q = world_.body(b.sub_body[j]).first;
       order(q, q + 1, r0, r0 + 1, b.bloom, P.sub_min_deg, P.sub_max_deg);
-      spring(q, q + 1, r0, r0 + 1, b.bloom, P.sub_open_deg);
+      spring(q, q + 1, b.pivot, b.tip, b.bloom, P.sub_open_deg * (j + 1));
       r0 = q;
     }
   }
+  world_.add(ScalarRange{.s = open_, .lo = 0, .hi = 1});  // after what pushes them
+  for (Blade& b : blades_) world_.add(ScalarRange{.s = b.bloom, .lo = 0, .hi = 1});
   // The last blade never comes round to the cover from behind.
   const int open_enough = world_.add_condition([s = open_](const World& w) { return w.scalar(s) >= 0.5f; });
   wrap_ = world_.add(AngleRange{.p = ring_, .q = cover_tip_, .r0 = ring_, .r1 = cover_tip_,
                                 .lo = rad(P.min_deg), .hi = kTwoPi - rad(P.min_deg)}, Stiffness::rigid(), open_enough);
-  // Table friction: the idle cover stays where it was put.
-  for (int k = 0; k < 2; ++k) anchor_[k] = world_.add(PointGoal{.p = ring_ + k, .goal = world_.x(ring_ + k)}, Stiffness::settle(0.05f));
   // Magic: lock, re-orient, grid holds, flights, then the fingers (last word).
   const int lock = world_.add_condition([this](const World&) { return locked(); });
   for (Blade& b : blades_)
@@ -121,15 +123,17 @@ Fan::Fan(Catalogue catalogue, FanParams params)
 // (the cover for the first); while a finger holds the cover, its pair also
 // pushes the open state, so turning the cover opens or closes the fan.
 void Fan::relink() {
-  int p = ring_, q = cover_tip_;
+  int p = ring_, q = cover_tip_, rank = 0;
   const bool pushing = cover_fingers() > 0;
   for (Blade& b : blades_) {
-    for (ConstraintId id : {b.order, b.spread}) {
-      AngleRange& r = world_.get<AngleRange>(id);
-      r.r0 = p, r.r1 = q, r.push_scalar = pushing && p == ring_;
-      world_.enable(id, b.attached);
-    }
-    if (b.attached) p = b.pivot, q = b.tip;
+    AngleRange& o = world_.get<AngleRange>(b.order);
+    o.r0 = p, o.r1 = q, o.push_scalar = pushing && p == ring_;
+    AngleRange& s = world_.get<AngleRange>(b.spread);
+    s.lo_per_scalar = s.hi_per_scalar = rad(params_.open_deg) * static_cast<float>(rank + 1);
+    s.push_scalar = o.push_scalar;
+    world_.enable(b.order, b.attached);
+    world_.enable(b.spread, b.attached);
+    if (b.attached) p = b.pivot, q = b.tip, ++rank;
   }
   AngleRange& w = world_.get<AngleRange>(wrap_);
   w.r0 = p, w.r1 = q;
@@ -196,6 +200,9 @@ bool Fan::finger_begin(int id, Part part, glm::vec2 p, std::int64_t t_us) {
   auto free = std::find_if(fingers_.begin(), fingers_.end(), [](const Finger& f) { return f.id < 0; });
   if (free == fingers_.end() || !grip(world_, free->grip, a, b, p, p)) return false;
   free->id = id, free->part = part;
+  // Super strength: the gripped blade's tip turns heavy, so its neighbours
+  // give way to it instead of the other way round.
+  if (part.kind != Part::Kind::cover) world_.set_inverse_mass(b, 0.02f * world_.inverse_mass(b));
   reorient(-1, t_us);  // the user takes over
   if (part.kind == Part::Kind::blade && flying(world_, blades_[part.blade].flight) && !grid_)
     land(world_, blades_[part.blade].flight), blades_[part.blade].docking = false;
@@ -241,8 +248,11 @@ void Fan::finger_end(int id, glm::vec2 p, glm::vec2 v, std::int64_t t_us) {
   Finger* f = finger(id);
   if (!f) return;
   if (finite2(p)) move_grip(world_, f->grip, p);
-  release_grip(world_, f->grip, finite2(v) ? v : glm::vec2{0, 0});
   const Part part = f->part;
+  if (part.kind != Part::Kind::cover)
+    world_.set_inverse_mass(particles(part)[1], part.kind == Part::Kind::blade ? params_.blade_inverse_mass
+                                                                              : params_.sub_inverse_mass);
+  release_grip(world_, f->grip, finite2(v) ? v : glm::vec2{0, 0});
   f->id = -1;
   if (part.kind == Part::Kind::cover && cover_fingers() == 0) {
     world_.get<ScalarGoal>(open_goal_).goal = open() >= 0.5f ? 1.0f : 0.0f;  // drift the rest of the way

@@ -35,7 +35,9 @@ struct FanParams {
   float sub_length = 170;        // px
   float sub_width = 40;          // px
   float sub_hinge = 0.55f;       // where sub-blades hinge along their blade (0 ring, 1 tip)
-  float cover_inverse_mass = 0.02f;  // the cover is 50x a blade: heavy
+  float cover_inverse_mass = 0.02f;  // the cover is 50x a blade: heavy...
+  float ring_inverse_mass = 0.005f;  // ...its rivet more so: a drag across the cover
+                                     // turns it about the ring, a pull along it moves the fan
   float blade_inverse_mass = 1;
   float sub_inverse_mass = 2;
   float open_deg = 12;           // spacing the spread springs aim for when open
@@ -44,9 +46,9 @@ struct FanParams {
   float closed_deg = 0.5f;       // closed: how loosely blades stack
   float sub_open_deg = 8, sub_min_deg = 4, sub_max_deg = 12;  // the same for sub-blades
   float spread_hz = 2.5f;        // spread springs: the jiggle that settles
-  float spread_zeta = 0.45f;
+  float spread_zeta = 0.6f;
   float drift_s = 0.35f;         // open/close and bloom drift: 90 % in this time
-  float damping_per_s = 2.5f;    // air: a flicked blade glides |v| / damping px
+  float damping_per_s = 4;       // air: a flicked blade glides |v| / damping px
   // The paper's design-time sliders, strength in [0, 1] (1 = rigid); exposed
   // in the TOML config. Lower is softer and bouncier.
   float lock_strength = 0.85f;

@@ -338,9 +338,13 @@ void World::set_body_velocity(int b, glm::vec2 v) {
   for (int i = B.first; i < B.first + B.count; ++i) set_velocity(i, v);
 }
 
-int World::add_scalar(float value, float inverse_mass) {
+int World::add_scalar(float value, float inverse_mass, float lo, float hi) {
   if (!finite(value)) value = 0;
   if (!finite(inverse_mass) || inverse_mass < 0) inverse_mass = 0;
+  if (!finite(lo) || !finite(hi) || hi < lo) lo = -1e30f, hi = 1e30f;
+  value = std::clamp(value, lo, hi);
+  s_lo_.push_back(lo);
+  s_hi_.push_back(hi);
   s_.push_back(value);
   sp_.push_back(value);
   sw_.push_back(inverse_mass);
@@ -601,7 +605,7 @@ void World::sanitize(float h) {
   for (std::size_t i = 0; i < s_.size(); ++i) {
     if (!finite(sp_[i])) sp_[i] = finite(s_[i]) ? s_[i] : 0;
     if (!finite(s_[i])) s_[i] = sp_[i];
-    s_[i] = std::clamp(s_[i], -lim, lim);
+    s_[i] = std::clamp(s_[i], std::max(-lim, s_lo_[i]), std::min(lim, s_hi_[i]));
     const float d = s_[i] - sp_[i];
     if (std::fabs(d) > vmax) sp_[i] = s_[i] - (d > 0 ? vmax : -vmax);
   }
@@ -723,7 +727,9 @@ void World::solve_run(const Run& r, bool first, bool reverse, bool odd, double t
         const float ws = c.scalar < 0 || !c.push_scalar ? 0 : sw_[c.scalar];
         const float Wu = (wp + wq) / uu, Wr = c.r0 < 0 ? 0 : (wr0 + wr1) / rr;
         float W = Wu + Wr + ws * gs * gs;
-        if (c.shock && Wu > 0 && Wr > 0) {  // the side met first in this sweep holds
+        // The side met first in this sweep holds, unless the other is far
+        // heavier (a gripped blade): then mass decides.
+        if (c.shock && Wu > 0 && Wr > 0 && Wu < 4 * Wr && Wr < 4 * Wu) {
           if (odd) wp = wq = 0, W -= Wu;
           else wr0 = wr1 = 0, W -= Wr;
         }
@@ -735,7 +741,22 @@ void World::solve_run(const Run& r, bool first, bool reverse, bool odd, double t
           if (c.r0 >= 0) dC -= glm::dot(gr, (x[c.r1] - xp[c.r1]) - (x[c.r0] - xp[c.r0]));
           if (c.scalar >= 0) dC += gs * (s_[c.scalar] - sp_[c.scalar]);
         }
-        const float dl = row(k, C, W, c.head.lambda, dC);
+        float dl = row(k, C, W, c.head.lambda, dC);
+        if (ws > 0) {
+          float& sv = s_[c.scalar];
+          const float want = sv + ws * gs * dl;
+          const float got = std::clamp(want, s_lo_[c.scalar], s_hi_[c.scalar]);
+          if (got != want) {  // the scalar is at its bound: the rest moves the particles
+            const float Wp = W - ws * gs * gs;
+            const float rest = C + gs * (got - sv);
+            sv = got;
+            if (!(Wp > 0)) return;
+            float fresh = 0;
+            dl = row(k, rest, Wp, fresh, dC);
+          } else {
+            sv = want;
+          }
+        }
         x[c.q] += (wq * dl) * gu;
         x[c.p] -= (wp * dl) * gu;
         if (c.r0 >= 0) {
@@ -744,7 +765,6 @@ void World::solve_run(const Run& r, bool first, bool reverse, bool odd, double t
           moved(c.r0), moved(c.r1);
         }
         moved(c.p), moved(c.q);
-        if (ws > 0) s_[c.scalar] += ws * gs * dl;
       });
       break;
 

@@ -118,7 +118,9 @@ class World {
   void set_body_velocity(int b, glm::vec2 v);
 
   // --- custom scalar properties (e.g. the fan's open state) ---
-  int add_scalar(float value, float inverse_mass);
+  // A scalar may have hard bounds: constraints that push it stop there and
+  // move their particles instead.
+  int add_scalar(float value, float inverse_mass, float lo = -1e30f, float hi = 1e30f);
   float& scalar(int s) { return s_[s]; }
   float scalar(int s) const { return s_[s]; }
   float scalar_velocity(int s) const;         // per second
@@ -211,7 +213,7 @@ class World {
   bool adj_dirty_ = true;
   float decay_ = 1;
   std::vector<Body> bodies_;
-  std::vector<float> s_, sp_, sw_;
+  std::vector<float> s_, sp_, sw_, s_lo_, s_hi_;
   std::vector<std::function<bool(const World&)>> conds_;
   std::vector<std::uint8_t> cond_val_;
   std::vector<Stiffness> stiff_;
