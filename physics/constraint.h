@@ -128,6 +128,7 @@ struct Grab {
   std::int32_t a = 0, b = 0;
   float t = 0, offset = 0;
   glm::vec2 target{0, 0};
+  bool hinged = false;  // a sits on a hinge: swing the segment about it, move only b
   ConstraintHead head{};  // last, so designated initialisers can skip it
 };
 

@@ -13,11 +13,12 @@ namespace {
 float rad(float deg) { return deg * kPi / 180; }
 bool finite2(glm::vec2 v) { return std::isfinite(v.x) && std::isfinite(v.y); }
 
-// A design-time slider in [0, 1]: 1 is rigid; lower is a softer, bouncier spring.
-Stiffness slider(float s, float zeta) {
+// A design-time slider in [0, 1]: 1 is rigid; lower is softer and bouncier
+// (frequency and damping ratio both fall).
+Stiffness slider(float s) {
   if (!(s < 0.999f)) return Stiffness::rigid();
   s = std::max(s, 0.0f);
-  return Stiffness::spring(0.5f + 24 * s * s, zeta);
+  return Stiffness::spring(0.5f + 24 * s * s, 0.2f + 0.8f * s);
 }
 
 WorldConfig world_config(const FanParams& p) {
@@ -84,14 +85,19 @@ Fan::Fan(Catalogue catalogue, FanParams params)
     return world_.add(AngleRange{.p = p, .q = q, .r0 = r0, .r1 = r1, .scalar = s,
                                  .lo_per_scalar = rad(deg), .hi_per_scalar = rad(deg)}, spread);
   };
-  for (Blade& b : blades_) {
-    b.order = order(b.pivot, b.tip, ring_, cover_tip_, open_, P.min_deg, P.max_deg);
+  for (Blade& b : blades_) {  // springs first: the fingers override them
     b.spread = spring(b.pivot, b.tip, ring_, cover_tip_, open_, P.open_deg);
-    int r0 = b.pivot;
     for (std::size_t j = 0; j < b.sub_body.size(); ++j) {
       const int q = world_.body(b.sub_body[j]).first;
-      order(q, q + 1, r0, r0 + 1, b.bloom, P.sub_min_deg, P.sub_max_deg);
       spring(q, q + 1, b.pivot, b.tip, b.bloom, P.sub_open_deg * (j + 1));
+    }
+  }
+  for (Blade& b : blades_) {
+    b.order = order(b.pivot, b.tip, ring_, cover_tip_, open_, P.min_deg, P.max_deg);
+    int r0 = b.pivot;
+    for (int sb : b.sub_body) {
+      const int q = world_.body(sb).first;
+      order(q, q + 1, r0, r0 + 1, b.bloom, P.sub_min_deg, P.sub_max_deg);
       r0 = q;
     }
   }
@@ -105,15 +111,16 @@ Fan::Fan(Catalogue catalogue, FanParams params)
   const int lock = world_.add_condition([this](const World&) { return locked(); });
   for (Blade& b : blades_)
     b.lock = world_.add(AngleRange{.p = b.pivot, .q = b.tip, .r0 = ring_, .r1 = cover_tip_},
-                        slider(P.lock_strength, 0.3f), lock);
-  reorient_spring_ = world_.add(AngleRange{.p = ring_, .q = cover_tip_}, slider(P.reorient_strength, 0.5f));
+                        slider(P.lock_strength), lock);
+  reorient_spring_ = world_.add(AngleRange{.p = ring_, .q = cover_tip_}, slider(P.reorient_strength));
   world_.enable(reorient_spring_, false);
   for (Blade& b : blades_) {
-    b.hold_pivot = world_.add(PointGoal{.p = b.pivot}, slider(P.grid_strength, 0.7f));
-    b.hold_tip = world_.add(PointGoal{.p = b.tip}, slider(P.grid_strength, 0.7f));
+    b.hold_pivot = world_.add(PointGoal{.p = b.pivot}, slider(P.grid_strength));
+    b.hold_tip = world_.add(PointGoal{.p = b.tip}, slider(P.grid_strength));
     world_.enable(b.hold_pivot, false);
     world_.enable(b.hold_tip, false);
     b.flight = add_flight(world_, b.body);
+    for (int sb : b.sub_body) b.sub_flight.push_back(add_flight(world_, sb));
   }
   for (Finger& f : fingers_) f.grip = add_grip(world_, P.magic ? grip_strength() : Stiffness::spring(6, 0.7f));
   relink();
@@ -198,18 +205,24 @@ bool Fan::finger_begin(int id, Part part, glm::vec2 p, std::int64_t t_us) {
   const auto [a, b] = particles(part);
   if (id < 0 || a < 0 || finger(id) || !finite2(p)) return false;
   auto free = std::find_if(fingers_.begin(), fingers_.end(), [](const Finger& f) { return f.id < 0; });
-  if (free == fingers_.end() || !grip(world_, free->grip, a, b, p, p)) return false;
+  const bool hinged = part.kind == Part::Kind::sub_blade ||
+                      (part.kind == Part::Kind::blade && blades_[part.blade].attached);
+  if (free == fingers_.end() || !grip(world_, free->grip, a, b, p, p, hinged)) return false;
   free->id = id, free->part = part;
-  // Super strength: the gripped blade's tip turns heavy, so its neighbours
-  // give way to it instead of the other way round.
-  if (part.kind != Part::Kind::cover) world_.set_inverse_mass(b, 0.02f * world_.inverse_mass(b));
+  // Super strength: a gripped blade swings about its hinge with a heavy tip,
+  // so the ordering pushes its neighbours out of the way, not it.
+  if (hinged) world_.set_inverse_mass(b, 0.02f * world_.inverse_mass(b));
   reorient(-1, t_us);  // the user takes over
-  if (part.kind == Part::Kind::blade && flying(world_, blades_[part.blade].flight) && !grid_)
-    land(world_, blades_[part.blade].flight), blades_[part.blade].docking = false;
+  if (part.kind == Part::Kind::blade && flying(world_, blades_[part.blade].flight) && !grid_) {
+    Blade& caught = blades_[part.blade];  // caught in flight: the finger has it now
+    land(world_, caught.flight);
+    for (const Flight& f : caught.sub_flight) land(world_, f);
+    caught.docking = false;
+  }
   if (part.kind == Part::Kind::cover) {
     set_anchor(false);
     world_.enable(open_goal_, false);  // the finger decides the open state now
-    if (cover_fingers() == 2 && params_.magic && !locked()) capture_lock();
+    if (cover_fingers() == 2 && params_.magic && !locked_ && reorient_ < 0) capture_lock();
     relink();
   }
   return true;
@@ -232,8 +245,19 @@ void Fan::finger_move(int id, glm::vec2 p, std::int64_t t_us) {
   if (b.attached && glm::length(world_.x(b.pivot) - world_.x(ring_)) > params_.detach_px) detach(f->part.blade, p);
 }
 
+void Fan::restore_mass(Part part) {
+  if (part.kind == Part::Kind::cover) return;
+  world_.set_inverse_mass(particles(part)[1], part.kind == Part::Kind::blade ? params_.blade_inverse_mass
+                                                                            : params_.sub_inverse_mass);
+}
+
 void Fan::detach(int i, glm::vec2 toward) {
   Blade& b = blades_[i];
+  for (Finger& f : fingers_)  // now a free body: it moves whole under the finger
+    if (f.id >= 0 && f.part == Part{Part::Kind::blade, i}) {
+      restore_mass(f.part);
+      world_.get<Grab>(f.grip).hinged = false;
+    }
   b.attached = false;
   world_.enable(b.hinge, false);
   relink();
@@ -249,9 +273,7 @@ void Fan::finger_end(int id, glm::vec2 p, glm::vec2 v, std::int64_t t_us) {
   if (!f) return;
   if (finite2(p)) move_grip(world_, f->grip, p);
   const Part part = f->part;
-  if (part.kind != Part::Kind::cover)
-    world_.set_inverse_mass(particles(part)[1], part.kind == Part::Kind::blade ? params_.blade_inverse_mass
-                                                                              : params_.sub_inverse_mass);
+  restore_mass(part);
   release_grip(world_, f->grip, finite2(v) ? v : glm::vec2{0, 0});
   f->id = -1;
   if (part.kind == Part::Kind::cover && cover_fingers() == 0) {
@@ -262,8 +284,10 @@ void Fan::finger_end(int id, glm::vec2 p, glm::vec2 v, std::int64_t t_us) {
   }
   if (part.kind != Part::Kind::blade || blades_[part.blade].attached || grid_ || !params_.magic) return;
   const Blade& b = blades_[part.blade];
-  const glm::vec2 hinge = world_.x(b.pivot), ring = world_.x(ring_);
-  if (glm::length(hinge - ring) < params_.attach_px) return dock(part.blade, params_.dock_s, slot_angle(part.blade));
+  const glm::vec2 hinge = world_.x(b.pivot), ring = world_.x(ring_), d = world_.x(b.tip) - hinge;
+  const float u = std::clamp(glm::dot(ring - hinge, d) / std::max(glm::dot(d, d), 1e-6f), 0.0f, 1.0f);
+  if (glm::length(hinge + u * d - ring) < params_.attach_px)  // brought back near the ring
+    return dock(part.blade, params_.dock_s, slot_angle(part.blade));
   const ShotVerdict shot = judge_shot(hinge, finite2(v) ? v : glm::vec2{0, 0}, ring, params_.damping_per_s, params_.aim);
   if (shot.capture) dock(part.blade, static_cast<float>(shot.arrive_s), slot_angle(part.blade));
 }
@@ -281,9 +305,16 @@ float Fan::slot_angle(int i) const {
   return before + rad(params_.open_deg) * std::max(open(), 0.3f);
 }
 
+void Fan::fly(int i, Pose pose, float seconds) {
+  Blade& b = blades_[i];
+  fly_body(world_, b.flight, pose, seconds);
+  const glm::vec2 hinge = pose.position + params_.sub_hinge * params_.blade_length * unit_at(pose.angle);
+  for (const Flight& f : b.sub_flight) fly_body(world_, f, {hinge, pose.angle}, seconds);  // folded along
+}
+
 void Fan::dock(int i, float seconds, float angle) {
   blades_[i].docking = true;
-  fly_body(world_, blades_[i].flight, {world_.x(ring_), angle}, seconds);
+  fly(i, {world_.x(ring_), angle}, seconds);
 }
 
 Pose Fan::cell(int i) const {
@@ -298,13 +329,15 @@ void Fan::on_step() {
   for (Blade& b : blades_) {
     if (!arrived(world_, b.flight)) continue;
     land(world_, b.flight);
+    for (const Flight& f : b.sub_flight) land(world_, f);
     if (b.docking) {
       b.docking = false, b.attached = true;
       world_.enable(b.hinge, true);
       relink();
     } else if (grid_) {  // hold the cell with the grid stiffness
-      world_.get<PointGoal>(b.hold_pivot).goal = world_.x(b.pivot);
-      world_.get<PointGoal>(b.hold_tip).goal = world_.x(b.tip);
+      const Pose c = cell(static_cast<int>(&b - blades_.data()));
+      world_.get<PointGoal>(b.hold_pivot).goal = world_.posed(b.body, 0, c);
+      world_.get<PointGoal>(b.hold_tip).goal = world_.posed(b.body, 1, c);
       world_.enable(b.hold_pivot, true);
       world_.enable(b.hold_tip, true);
     }
@@ -362,7 +395,7 @@ bool Fan::set_grid(bool on, std::int64_t t_us) {
       b.attached = b.docking = false;
       world_.enable(b.hinge, false);
       world_.get<ScalarGoal>(b.bloom_goal).goal = 0;
-      fly_body(world_, b.flight, cell(i), params_.grid_s);
+      fly(i, cell(i), params_.grid_s);
     } else {  // back to the fan, at its open spacing
       dock(i, params_.grid_s, angle({Part::Kind::cover}) + rad(params_.open_deg) * (i + 1) * open());
     }
@@ -379,7 +412,7 @@ void Fan::resize(float width, float height, std::int64_t t_us) {
   for (int i = 0; i < blade_count(); ++i) {  // re-flow: fly to the new cells
     world_.enable(blades_[i].hold_pivot, false);
     world_.enable(blades_[i].hold_tip, false);
-    fly_body(world_, blades_[i].flight, cell(i), params_.grid_s);
+    fly(i, cell(i), params_.grid_s);
   }
 }
 

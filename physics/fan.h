@@ -93,7 +93,8 @@ class Fan {
   bool at_rest() const;  // nothing moving, no finger down, nothing in flight
 
   float open() const { return world_.scalar(open_); }
-  bool locked() const { return locked_ || reorient_ >= 0; }
+  // Locked: by set_lock, by two fingers on the cover, or while re-orienting.
+  bool locked() const { return locked_ || reorient_ >= 0 || (params_.magic && cover_fingers() >= 2); }
   bool grid() const { return grid_; }
   bool attached(int blade) const { return blades_[blade].attached; }
   bool expanded(int blade) const { return world_.get<ScalarGoal>(blades_[blade].bloom_goal).goal > 0.5f; }
@@ -109,6 +110,7 @@ class Fan {
     int body = -1, pivot = -1, tip = -1, bloom = -1;  // bloom: scalar
     ConstraintId hinge, order, spread, lock, hold_pivot, hold_tip, bloom_goal;
     Flight flight;
+    std::vector<Flight> sub_flight;
     bool attached = true, docking = false;
     std::vector<int> sub_body;
   };
@@ -123,6 +125,8 @@ class Fan {
   void set_anchor(bool on);
   void detach(int b, glm::vec2 toward);
   void dock(int b, float seconds, float angle);
+  void fly(int b, Pose pose, float seconds);
+  void restore_mass(Part part);
   void on_step();
   void capture_lock();
   float slot_angle(int b) const;

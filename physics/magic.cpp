@@ -20,7 +20,7 @@ ConstraintId add_grip(World& w, Stiffness s, int condition) {
   return w.add(g, s, condition);
 }
 
-bool grip(World& w, ConstraintId slot, int a, int b, glm::vec2 touch, glm::vec2 finger) {
+bool grip(World& w, ConstraintId slot, int a, int b, glm::vec2 touch, glm::vec2 finger, bool hinged) {
   if (slot.kind != ConstraintKind::grab || !w.valid(slot) || !w.valid_particle(a) ||
       !w.valid_particle(b) || !finite(touch) || !finite(finger))
     return false;
@@ -29,14 +29,16 @@ bool grip(World& w, ConstraintId slot, int a, int b, glm::vec2 touch, glm::vec2 
   g.b = b;
   g.t = 0;
   g.offset = 0;
+  g.hinged = false;
   const glm::vec2 d = w.x(b) - w.x(a);
   const float l2 = glm::dot(d, d);
   if (a != b && l2 > 1e-12f) {
     g.t = std::clamp(glm::dot(touch - w.x(a), d) / l2, 0.0f, 1.0f);
     g.offset = cross(d, touch - w.x(a)) / std::sqrt(l2);
   }
-  // A grip at a pinned point cannot move anything: slide to where it can.
-  if (w.inverse_mass(a) == 0 && a != b) g.t = std::max(g.t, 0.05f);
+  // A grip at a pinned or hinged point cannot turn anything: slide to where it can.
+  if ((w.inverse_mass(a) == 0 || hinged) && a != b) g.t = std::max(g.t, 0.05f);
+  g.hinged = hinged && a != b;
   g.target = finger;
   g.head.enabled = true;
   return true;
@@ -64,7 +66,7 @@ void release_grip(World& w, ConstraintId slot, glm::vec2 velocity) {
   g.head.enabled = false;
   if (!finite(velocity)) return;
   const float t = g.t, s = 1 - t;
-  const float wa = w.inverse_mass(g.a), wb = g.b != g.a ? w.inverse_mass(g.b) : 0;
+  const float wa = g.hinged ? 0 : w.inverse_mass(g.a), wb = g.b != g.a ? w.inverse_mass(g.b) : 0;
   const float W = wa * s * s + wb * t * t;
   if (!(W > 1e-12f)) return;
   const glm::vec2 va = w.velocity(g.a), vb = w.velocity(g.b);

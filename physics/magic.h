@@ -19,8 +19,10 @@ inline Stiffness grip_strength() { return Stiffness::lerp(0.95f); }
 ConstraintId add_grip(World& w, Stiffness s = grip_strength(), int condition = -1);
 // Grip segment a->b (a pivot and a tip; a == b for a single particle) at the
 // touch point (projected onto the segment, the normal offset kept), and
-// start following `finger`. False (and nothing gripped) on bad input.
-bool grip(World& w, ConstraintId slot, int a, int b, glm::vec2 touch, glm::vec2 finger);
+// start following `finger`. `hinged`: a is held by a hinge, so only b moves
+// (the blade swings about it). False (and nothing gripped) on bad input.
+bool grip(World& w, ConstraintId slot, int a, int b, glm::vec2 touch, glm::vec2 finger,
+          bool hinged = false);
 void move_grip(World& w, ConstraintId slot, glm::vec2 finger);
 // Let go; the gripped point leaves with `velocity` (px/s), set through the
 // previous positions of the gripped particles (mass-weighted).

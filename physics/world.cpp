@@ -895,7 +895,7 @@ void World::solve_run(const Run& r, bool first, bool reverse, bool odd, double t
         Grab& c = grab_[i];
         if (!active(c.head, first)) return;
         const float t = c.t, s = 1 - t;
-        const float wa = w[c.a], wb = c.b != c.a ? w[c.b] : 0;
+        const float wa = c.hinged ? 0 : w[c.a], wb = c.b != c.a ? w[c.b] : 0;
         const float W = wa * s * s + wb * t * t;
         if (!(W > 1e-12f)) return;
         glm::vec2 m = s * x[c.a] + t * x[c.b];

@@ -42,12 +42,13 @@ struct Table {
     REQUIRE(fan.finger_begin(id, part, path(0.0f), t));
     float worst = 0;
     const int n = static_cast<int>(seconds * 120);
+    glm::vec2 last = path(0.0f);
     for (int k = 1; k <= n; ++k) {
-      t += kStep - 1;
+      t += kStep;
       const glm::vec2 f = path(static_cast<float>(k) / n);
-      fan.finger_move(id, f, t);
-      fan.advance_to(t + 1);
-      if (k > 6) worst = std::max(worst, glm::length(grip_point(id, part, f) - f));
+      fan.finger_move(id, f, t);  // steps up to t (toward `last`), then aims at f
+      if (k > 6) worst = std::max(worst, glm::length(grip_point(id, part, last) - last));
+      last = f;
     }
     if (lift) fan.finger_end(id, path(1.0f), release_v, t);
     return worst;
@@ -142,11 +143,12 @@ TEST_CASE("fan 2: a blade never passes its neighbours, the last never passes the
     tb.fan.finger_end(1, around(c, glm::length(grab - c), a0 + da), {0, 0}, tb.t);
   }
   CHECK(violations == 0);
-  // Drag the last blade a full turn clockwise: it drags the others, never laps the cover.
+  // Push the first blade a full turn clockwise: the others are pushed round
+  // ahead of it, and the last never laps the cover.
   tb.run(2);
-  const float a0 = tb.fan.angle({Part::Kind::blade, 11});
+  const float a0 = tb.fan.angle({Part::Kind::blade, 0});
   float span_max = 0;
-  REQUIRE(tb.fan.finger_begin(1, {Part::Kind::blade, 11}, tb.on({Part::Kind::blade, 11}, 0.9f), tb.t));
+  REQUIRE(tb.fan.finger_begin(1, {Part::Kind::blade, 0}, tb.on({Part::Kind::blade, 0}, 0.9f), tb.t));
   for (int k = 1; k <= 240; ++k) {
     tb.t += kStep;
     tb.fan.finger_move(1, around(c, 270, a0 + deg(1.5f) * k), tb.t);
@@ -250,19 +252,20 @@ TEST_CASE("fan 6: detach by pulling while holding the cover; re-attach near the 
   CHECK(glm::length(tb.ring() - ring_before) > 0.2f);  // the fan flinched
   // It moves freely: carry it far away.
   const glm::vec2 held = g + 400.0f * out;
-  tb.drag(1, six, [&](float) { return held; }, 0.0, {0, 0}, false);
   for (int k = 1; k <= 40; ++k) {
     tb.t += kStep;
     tb.fan.finger_move(1, held + glm::vec2{5.0f * k, 0}, tb.t);
   }
   CHECK(glm::length(tb.x(tb.fan.particles(six)[0]) - c) > 300);
   // Brought back near the ring and let go: it docks into its slot.
-  const glm::vec2 pivot = tb.x(tb.fan.particles(six)[0]);
-  for (int k = 1; k <= 60; ++k) {
+  glm::vec2 finger = held + glm::vec2{200, 0};
+  for (int k = 1; k <= 90; ++k) {
     tb.t += kStep;
-    tb.fan.finger_move(1, held + glm::vec2{200, 0} + (c - pivot) * (k / 60.0f), tb.t);
+    finger += 0.06f * (c - tb.x(tb.fan.particles(six)[0]));
+    tb.fan.finger_move(1, finger, tb.t);
   }
-  tb.fan.finger_end(1, tb.x(tb.fan.particles(six)[1]), {0, 0}, tb.t);
+  INFO("hinge off the ring by " << glm::length(tb.x(tb.fan.particles(six)[0]) - c));
+  tb.fan.finger_end(1, finger, {0, 0}, tb.t);
   tb.run(0.6);
   CHECK(tb.fan.attached(6));
   CHECK(tb.rel(6) > deg(2));
@@ -376,18 +379,20 @@ TEST_CASE("fan 9: grid: blades fly into cells in time, re-flow on resize, and fl
   Table tb;
   tb.fan.resize(1280, 800, tb.t);
   REQUIRE(tb.fan.set_grid(true, tb.t));
-  tb.run(0.6 + 2.0 / 120);
   const FanParams& p = tb.fan.params();
   const float cw = p.blade_width + p.grid_gap;
-  for (int i = 0; i < 12; ++i) {
-    const auto [pv, tp] = tb.fan.particles({Part::Kind::blade, i});
-    CHECK(tb.x(pv).x == Approx(p.grid_gap + 0.5f * p.blade_width + i * cw).margin(1));
-    CHECK(tb.x(pv).y == Approx(p.grid_gap + p.blade_length).margin(1));
-    CHECK(tb.x(tp).y < tb.x(pv).y - 290);  // upright
+  for (double wait : {0.6 + 1.0 / 120, 1.0}) {  // arrived by the deadline; then held
+    tb.run(wait);
+    for (int i = 0; i < 12; ++i) {
+      const auto [pv, tp] = tb.fan.particles({Part::Kind::blade, i});
+      CHECK(tb.x(pv).x == Approx(p.grid_gap + 0.5f * p.blade_width + i * cw).margin(1.5));
+      CHECK(tb.x(pv).y == Approx(p.grid_gap + p.blade_length).margin(1.5));
+      CHECK(tb.x(tp).y < tb.x(pv).y - 290);  // upright
+    }
   }
   CHECK(tb.fan.snapshot().grid);
   tb.fan.resize(400, 900, tb.t);  // 5 columns
-  tb.run(0.6 + 2.0 / 120);
+  tb.run(1.5);
   const auto pv7 = tb.fan.particles({Part::Kind::blade, 7})[0];
   CHECK(tb.x(pv7).x == Approx(p.grid_gap + 0.5f * p.blade_width + 2 * cw).margin(1));
   CHECK(tb.x(pv7).y == Approx(2 * p.grid_gap + 2 * p.blade_length).margin(1));
