@@ -71,6 +71,9 @@ struct AngleRange {
   // link; alternate sweeps (odd iterations) carry pushes the other way.
   // Sides of very different mass (over 4x) are weighted by mass as usual.
   bool shock = false;
+  // p and r0 sit on hinges: turn the segments about them (move q and r1 only),
+  // rather than waste half of each correction on a pivot the hinge pulls back.
+  bool hinged = false;
   // Derived by World::refresh(): mid-range direction and half-width, so the
   // solver tests containment with products only, and the bounds' directions
   // to measure a violation from the nearer bound.

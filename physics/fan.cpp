@@ -79,11 +79,11 @@ Fan::Fan(Catalogue catalogue, FanParams params)
   auto order = [&](int p, int q, int r0, int r1, int s, float mn, float mx) {
     return world_.add(AngleRange{.p = p, .q = q, .r0 = r0, .r1 = r1, .lo = 0, .hi = rad(P.closed_deg),
                                  .scalar = s, .lo_per_scalar = rad(mn), .hi_per_scalar = rad(mx - P.closed_deg),
-                                 .shock = true});
+                                 .shock = true, .hinged = true});
   };
   auto spring = [&](int p, int q, int r0, int r1, int s, float deg) {
-    return world_.add(AngleRange{.p = p, .q = q, .r0 = r0, .r1 = r1, .scalar = s,
-                                 .lo_per_scalar = rad(deg), .hi_per_scalar = rad(deg)}, spread);
+    return world_.add(AngleRange{.p = p, .q = q, .r0 = r0, .r1 = r1, .scalar = s, .lo_per_scalar = rad(deg),
+                                 .hi_per_scalar = rad(deg), .hinged = true}, spread);
   };
   for (Blade& b : blades_) {  // springs first: the fingers override them
     b.spread = spring(b.pivot, b.tip, ring_, cover_tip_, open_, P.open_deg);
@@ -92,6 +92,9 @@ Fan::Fan(Catalogue catalogue, FanParams params)
       spring(q, q + 1, b.pivot, b.tip, b.bloom, P.sub_open_deg * (j + 1));
     }
   }
+  // The fingers: super strength over all but the ordering, which has the last
+  // word so no finger can push a blade through another.
+  for (Finger& f : fingers_) f.grip = add_grip(world_, P.magic ? grip_strength() : Stiffness::spring(6, 0.7f));
   for (Blade& b : blades_) {
     b.order = order(b.pivot, b.tip, ring_, cover_tip_, open_, P.min_deg, P.max_deg);
     int r0 = b.pivot;
@@ -107,13 +110,19 @@ Fan::Fan(Catalogue catalogue, FanParams params)
   const int open_enough = world_.add_condition([s = open_](const World& w) { return w.scalar(s) >= 0.5f; });
   wrap_ = world_.add(AngleRange{.p = ring_, .q = cover_tip_, .r0 = ring_, .r1 = cover_tip_,
                                 .lo = rad(P.min_deg), .hi = kTwoPi - rad(P.min_deg)}, Stiffness::rigid(), open_enough);
-  // Magic: lock, re-orient, grid holds, flights, then the fingers (last word).
+  // Magic: lock, re-orient, grid holds, flights.
   const int lock = world_.add_condition([this](const World&) { return locked(); });
   for (Blade& b : blades_)
-    b.lock = world_.add(AngleRange{.p = b.pivot, .q = b.tip, .r0 = ring_, .r1 = cover_tip_},
+    b.lock = world_.add(AngleRange{.p = b.pivot, .q = b.tip, .r0 = ring_, .r1 = cover_tip_, .hinged = true},
                         slider(P.lock_strength), lock);
+  // Re-orient: each body its own absolute spring, so the fan turns as a unit
+  // with exactly the slider's motion whatever it carries.
   reorient_spring_ = world_.add(AngleRange{.p = ring_, .q = cover_tip_}, slider(P.reorient_strength));
   world_.enable(reorient_spring_, false);
+  for (Blade& b : blades_) {
+    b.turn = world_.add(AngleRange{.p = b.pivot, .q = b.tip, .hinged = true}, slider(P.reorient_strength));
+    world_.enable(b.turn, false);
+  }
   for (Blade& b : blades_) {
     b.hold_pivot = world_.add(PointGoal{.p = b.pivot}, slider(P.grid_strength));
     b.hold_tip = world_.add(PointGoal{.p = b.tip}, slider(P.grid_strength));
@@ -122,7 +131,6 @@ Fan::Fan(Catalogue catalogue, FanParams params)
     b.flight = add_flight(world_, b.body);
     for (int sb : b.sub_body) b.sub_flight.push_back(add_flight(world_, sb));
   }
-  for (Finger& f : fingers_) f.grip = add_grip(world_, P.magic ? grip_strength() : Stiffness::spring(6, 0.7f));
   relink();
 }
 
@@ -242,7 +250,8 @@ void Fan::finger_move(int id, glm::vec2 p, std::int64_t t_us) {
   move_grip(world_, f->grip, p);
   if (f->part.kind != Part::Kind::blade || !params_.magic || grid_ || cover_fingers() == 0) return;
   const Blade& b = blades_[f->part.blade];
-  if (b.attached && glm::length(world_.x(b.pivot) - world_.x(ring_)) > params_.detach_px) detach(f->part.blade, p);
+  const float reach = world_.get<Grab>(f->grip).t * params_.blade_length;  // where it was gripped
+  if (b.attached && glm::length(p - world_.x(ring_)) > reach + params_.detach_px) detach(f->part.blade, p);
 }
 
 void Fan::restore_mass(Part part) {
@@ -368,14 +377,22 @@ bool Fan::reorient(int i, std::int64_t t_us) {
     if (reorient_ >= 0) set_anchor(cover_fingers() == 0);
     reorient_ = -1;
     world_.enable(reorient_spring_, false);
+    for (Blade& b : blades_) world_.enable(b.turn, false);
     return true;
   }
   if (!params_.magic || grid_ || i >= blade_count() || !blades_[i].attached) return false;
   if (!locked()) capture_lock();
-  AngleRange& r = world_.get<AngleRange>(reorient_spring_);
-  r.lo = r.hi = -0.5f * kPi - wrapped_difference(angle({Part::Kind::blade, i}), angle({Part::Kind::cover}));
-  world_.refresh(reorient_spring_);
-  world_.enable(reorient_spring_, true);
+  const float cover = angle({Part::Kind::cover});
+  const float goal = -0.5f * kPi - wrapped_difference(angle({Part::Kind::blade, i}), cover);
+  auto aim = [&](ConstraintId id, float a) {
+    AngleRange& r = world_.get<AngleRange>(id);
+    r.lo = r.hi = a;
+    world_.refresh(id);
+    world_.enable(id, true);
+  };
+  aim(reorient_spring_, goal);
+  for (int k = 0; k < blade_count(); ++k)
+    if (blades_[k].attached) aim(blades_[k].turn, goal + wrapped_difference(angle({Part::Kind::blade, k}), cover));
   set_anchor(false);
   reorient_ = i;
   return true;

@@ -35,8 +35,8 @@ struct FanParams {
   float sub_length = 170;        // px
   float sub_width = 40;          // px
   float sub_hinge = 0.55f;       // where sub-blades hinge along their blade (0 ring, 1 tip)
-  float cover_inverse_mass = 0.02f;  // the cover is 50x a blade: heavy...
-  float ring_inverse_mass = 0.005f;  // ...its rivet more so: a drag across the cover
+  float cover_inverse_mass = 0.3f;   // the cover is 3x a blade: it yields to a pushed stack...
+  float ring_inverse_mass = 0.005f;  // ...its rivet is 200x: a drag across the cover
                                      // turns it about the ring, a pull along it moves the fan
   float blade_inverse_mass = 1;
   float sub_inverse_mass = 2;
@@ -54,7 +54,7 @@ struct FanParams {
   float lock_strength = 0.85f;
   float reorient_strength = 0.5f;
   float grid_strength = 0.7f;
-  float detach_px = 28;          // pull a blade's hinge this far off the ring to detach
+  float detach_px = 40;          // pull a blade's gripped point this far past its reach to detach
   float attach_px = 60;          // let go this close to the ring to re-attach
   float jerk_px_s = 80;          // the fan's kick when a blade tears off
   float dock_s = 0.25f;          // time to slot a blade dropped near the ring
@@ -62,7 +62,7 @@ struct FanParams {
   float grid_s = 0.6f;           // grid flights arrive within this
   float grid_gap = 16;           // px between grid cells and around them
   bool magic = true;             // false = scene 0: natural constraints only
-  WorldConfig world{};           // 120 Hz, 4 iterations
+  WorldConfig world{.iterations = 8};  // 120 Hz, 8 iterations
 };
 
 struct Part {
@@ -108,7 +108,7 @@ class Fan {
  private:
   struct Blade {
     int body = -1, pivot = -1, tip = -1, bloom = -1;  // bloom: scalar
-    ConstraintId hinge, order, spread, lock, hold_pivot, hold_tip, bloom_goal;
+    ConstraintId hinge, order, spread, lock, turn, hold_pivot, hold_tip, bloom_goal;
     Flight flight;
     std::vector<Flight> sub_flight;
     bool attached = true, docking = false;

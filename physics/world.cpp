@@ -722,8 +722,8 @@ void World::solve_run(const Run& r, bool first, bool reverse, bool odd, double t
         if (std::fabs(C) * std::sqrt(uu) <= slop) return;  // within slop at the tip
         const glm::vec2 gu = perp(u) / uu;
         const glm::vec2 gr = c.r0 < 0 ? glm::vec2{0, 0} : perp(rv) / rr;
-        float wp = w[c.p], wq = w[c.q];
-        float wr0 = c.r0 < 0 ? 0 : w[c.r0], wr1 = c.r0 < 0 ? 0 : w[c.r1];
+        float wp = c.hinged ? 0 : w[c.p], wq = w[c.q];
+        float wr0 = c.r0 < 0 || c.hinged ? 0 : w[c.r0], wr1 = c.r0 < 0 ? 0 : w[c.r1];
         const float ws = c.scalar < 0 || !c.push_scalar ? 0 : sw_[c.scalar];
         const float Wu = (wp + wq) / uu, Wr = c.r0 < 0 ? 0 : (wr0 + wr1) / rr;
         float W = Wu + Wr + ws * gs * gs;
