@@ -5,7 +5,7 @@ add_library(fandeck_physics STATIC
   world.cpp
   magic.cpp
   fan.cpp
-  fan_catalogue.cpp
+  catalogue.cpp
 )
 target_include_directories(fandeck_physics PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(fandeck_physics PUBLIC glm::glm)

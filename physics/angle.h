@@ -30,6 +30,15 @@ inline float cross(glm::vec2 a, glm::vec2 b) { return a.x * b.y - a.y * b.x; }
 // Perpendicular: the direction in which the angle of v grows.
 inline glm::vec2 perp(glm::vec2 v) { return {-v.y, v.x}; }
 
+// Distance from p to segment a->b; *t receives the share along it (clamped).
+inline float segment_distance(glm::vec2 p, glm::vec2 a, glm::vec2 b, float* t = nullptr) {
+  const glm::vec2 d = b - a;
+  const float l2 = d.x * d.x + d.y * d.y;
+  const float u = l2 > 0 ? std::fmax(0.0f, std::fmin(1.0f, ((p.x - a.x) * d.x + (p.y - a.y) * d.y) / l2)) : 0.0f;
+  if (t) *t = u;
+  return std::hypot(p.x - a.x - u * d.x, p.y - a.y - u * d.y);
+}
+
 // A monotone stand-in for the angle whose sine and cosine are (s, c), range
 // (-3, 3]: sin for |angle| <= 90 degrees, then 2 - cos. The solver compares and
 // corrects with it so its inner loop needs no trigonometry; it never

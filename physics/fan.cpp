@@ -20,12 +20,6 @@ Stiffness slider(float s) {
   s = std::max(s, 0.0f);
   return Stiffness::spring(0.5f + 24 * s * s, 0.2f + 0.8f * s);
 }
-
-WorldConfig world_config(const FanParams& p) {
-  WorldConfig c = p.world;
-  c.damping_per_s = p.damping_per_s;
-  return c;
-}
 }  // namespace
 
 int Fan::add_blade_body(glm::vec2 pivot, float angle, float length, float inverse_mass) {
@@ -38,7 +32,11 @@ int Fan::add_blade_body(glm::vec2 pivot, float angle, float length, float invers
 }
 
 Fan::Fan(Catalogue catalogue, FanParams params)
-    : cat_(std::move(catalogue)), params_(params), world_(world_config(params)) {
+    : cat_(std::move(catalogue)), params_(params), world_([&] {
+        WorldConfig c = params.world;
+        c.damping_per_s = params.damping_per_s;
+        return c;
+      }()) {
   const FanParams& P = params_;
   const float c0 = rad(P.cover_deg);
   cover_body_ = add_blade_body(P.ring, c0, P.blade_length, P.cover_inverse_mass);
@@ -104,8 +102,6 @@ Fan::Fan(Catalogue catalogue, FanParams params)
       r0 = q;
     }
   }
-  world_.add(ScalarRange{.s = open_, .lo = 0, .hi = 1});  // after what pushes them
-  for (Blade& b : blades_) world_.add(ScalarRange{.s = b.bloom, .lo = 0, .hi = 1});
   // The last blade never comes round to the cover from behind.
   const int open_enough = world_.add_condition([s = open_](const World& w) { return w.scalar(s) >= 0.5f; });
   wrap_ = world_.add(AngleRange{.p = ring_, .q = cover_tip_, .r0 = ring_, .r1 = cover_tip_,
@@ -117,17 +113,13 @@ Fan::Fan(Catalogue catalogue, FanParams params)
                         slider(P.lock_strength), lock);
   // Re-orient: each body its own absolute spring, so the fan turns as a unit
   // with exactly the slider's motion whatever it carries.
-  reorient_spring_ = world_.add(AngleRange{.p = ring_, .q = cover_tip_}, slider(P.reorient_strength));
-  world_.enable(reorient_spring_, false);
+  const ConstraintHead off{.enabled = false};
+  reorient_spring_ = world_.add(AngleRange{.p = ring_, .q = cover_tip_, .head = off}, slider(P.reorient_strength));
+  for (Blade& b : blades_)
+    b.turn = world_.add(AngleRange{.p = b.pivot, .q = b.tip, .hinged = true, .head = off}, slider(P.reorient_strength));
   for (Blade& b : blades_) {
-    b.turn = world_.add(AngleRange{.p = b.pivot, .q = b.tip, .hinged = true}, slider(P.reorient_strength));
-    world_.enable(b.turn, false);
-  }
-  for (Blade& b : blades_) {
-    b.hold_pivot = world_.add(PointGoal{.p = b.pivot}, slider(P.grid_strength));
-    b.hold_tip = world_.add(PointGoal{.p = b.tip}, slider(P.grid_strength));
-    world_.enable(b.hold_pivot, false);
-    world_.enable(b.hold_tip, false);
+    b.hold_pivot = world_.add(PointGoal{.p = b.pivot, .head = off}, slider(P.grid_strength));
+    b.hold_tip = world_.add(PointGoal{.p = b.tip, .head = off}, slider(P.grid_strength));
     b.flight = add_flight(world_, b.body);
     for (int sb : b.sub_body) b.sub_flight.push_back(add_flight(world_, sb));
   }
@@ -146,8 +138,7 @@ void Fan::relink() {
     AngleRange& s = world_.get<AngleRange>(b.spread);
     s.lo_per_scalar = s.hi_per_scalar = rad(params_.open_deg) * static_cast<float>(rank + 1);
     s.push_scalar = o.push_scalar;
-    world_.enable(b.order, b.attached);
-    world_.enable(b.spread, b.attached);
+    for (ConstraintId id : {b.order, b.spread}) world_.enable(id, b.attached);
     if (b.attached) p = b.pivot, q = b.tip, ++rank;
   }
   AngleRange& w = world_.get<AngleRange>(wrap_);
@@ -172,18 +163,16 @@ float Fan::angle(Part part) const {
   return p < 0 ? 0.0f : direction_angle(world_.x(q) - world_.x(p));
 }
 
+// The part under a point: of all parts whose strip (centre line +- half the
+// width, not past either end) holds it, the one whose centre line is nearest.
 Part Fan::hit_test(glm::vec2 at) const {
   Part best;
   float best_d = 1e30f;
   auto consider = [&](Part part, float width) {
     const auto [p, q] = particles(part);
-    const glm::vec2 a = world_.x(p), d = world_.x(q) - a;
-    const float l2 = glm::dot(d, d);
-    if (l2 <= 0) return;
-    const float t = glm::dot(at - a, d) / l2;
-    const float off = std::fabs(cross(d, at - a)) / std::sqrt(l2);
-    if (t < 0 || t > 1 || off > 0.5f * width || off >= best_d) return;
-    best = part, best_d = off;
+    float t;
+    const float d = segment_distance(at, world_.x(p), world_.x(q), &t);
+    if (t > 0 && t < 1 && d <= 0.5f * width && d < best_d) best = part, best_d = d;
   };
   if (!finite2(at)) return best;
   consider({Part::Kind::cover}, params_.blade_width);
@@ -197,15 +186,13 @@ Part Fan::hit_test(glm::vec2 at) const {
 }
 
 Fan::Finger* Fan::finger(int id) {
-  for (Finger& f : fingers_)
-    if (f.id == id && id >= 0) return &f;
-  return nullptr;
+  auto f = std::find_if(fingers_.begin(), fingers_.end(), [id](const Finger& f) { return f.id == id; });
+  return id >= 0 && f != fingers_.end() ? &*f : nullptr;
 }
 
 int Fan::cover_fingers() const {
-  return static_cast<int>(std::count_if(fingers_.begin(), fingers_.end(), [](const Finger& f) {
-    return f.id >= 0 && f.part.kind == Part::Kind::cover;
-  }));
+  auto on_cover = [](const Finger& f) { return f.id >= 0 && f.part.kind == Part::Kind::cover; };
+  return static_cast<int>(std::count_if(fingers_.begin(), fingers_.end(), on_cover));
 }
 
 bool Fan::finger_begin(int id, Part part, glm::vec2 p, std::int64_t t_us) {
@@ -222,25 +209,20 @@ bool Fan::finger_begin(int id, Part part, glm::vec2 p, std::int64_t t_us) {
   if (hinged) world_.set_inverse_mass(b, 0.02f * world_.inverse_mass(b));
   reorient(-1, t_us);  // the user takes over
   if (part.kind == Part::Kind::blade && flying(world_, blades_[part.blade].flight) && !grid_) {
-    Blade& caught = blades_[part.blade];  // caught in flight: the finger has it now
-    land(world_, caught.flight);
-    for (const Flight& f : caught.sub_flight) land(world_, f);
-    caught.docking = false;
+    land_all(blades_[part.blade]);  // caught in flight: the finger has it now
+    blades_[part.blade].docking = false;
   }
   if (part.kind == Part::Kind::cover) {
     set_anchor(false);
     world_.enable(open_goal_, false);  // the finger decides the open state now
-    if (cover_fingers() == 2 && params_.magic && !locked_ && reorient_ < 0) capture_lock();
+    if (cover_fingers() == 2 && params_.magic && !locked_) capture_lock();
     relink();
   }
   return true;
 }
 
-void Fan::set_anchor(bool on) {
-  for (int k = 0; k < 2; ++k) {
-    world_.get<PointGoal>(anchor_[k]).goal = world_.x(ring_ + k);
-    world_.enable(anchor_[k], on);
-  }
+void Fan::set_anchor(bool on) {  // re-homed where the cover is now
+  for (int k = 0; k < 2; ++k) world_.get<PointGoal>(anchor_[k]).goal = world_.x(ring_ + k), world_.enable(anchor_[k], on);
 }
 
 void Fan::finger_move(int id, glm::vec2 p, std::int64_t t_us) {
@@ -255,9 +237,9 @@ void Fan::finger_move(int id, glm::vec2 p, std::int64_t t_us) {
 }
 
 void Fan::restore_mass(Part part) {
-  if (part.kind == Part::Kind::cover) return;
-  world_.set_inverse_mass(particles(part)[1], part.kind == Part::Kind::blade ? params_.blade_inverse_mass
-                                                                            : params_.sub_inverse_mass);
+  const bool blade = part.kind == Part::Kind::blade;
+  if (part.kind != Part::Kind::cover)
+    world_.set_inverse_mass(particles(part)[1], blade ? params_.blade_inverse_mass : params_.sub_inverse_mass);
 }
 
 void Fan::detach(int i, glm::vec2 toward) {
@@ -270,10 +252,8 @@ void Fan::detach(int i, glm::vec2 toward) {
   b.attached = false;
   world_.enable(b.hinge, false);
   relink();
-  const glm::vec2 d = toward - world_.x(ring_);
-  const float l = glm::length(d);
-  if (l > 0)  // the fan flinches toward the tear
-    world_.set_body_velocity(cover_body_, world_.velocity(ring_) + params_.jerk_px_s / l * d);
+  const glm::vec2 d = toward - world_.x(ring_);  // the fan flinches toward the tear
+  if (glm::length(d) > 0) world_.set_body_velocity(cover_body_, world_.velocity(ring_) + params_.jerk_px_s * glm::normalize(d));
 }
 
 void Fan::finger_end(int id, glm::vec2 p, glm::vec2 v, std::int64_t t_us) {
@@ -293,9 +273,8 @@ void Fan::finger_end(int id, glm::vec2 p, glm::vec2 v, std::int64_t t_us) {
   }
   if (part.kind != Part::Kind::blade || blades_[part.blade].attached || grid_ || !params_.magic) return;
   const Blade& b = blades_[part.blade];
-  const glm::vec2 hinge = world_.x(b.pivot), ring = world_.x(ring_), d = world_.x(b.tip) - hinge;
-  const float u = std::clamp(glm::dot(ring - hinge, d) / std::max(glm::dot(d, d), 1e-6f), 0.0f, 1.0f);
-  if (glm::length(hinge + u * d - ring) < params_.attach_px)  // brought back near the ring
+  const glm::vec2 hinge = world_.x(b.pivot), ring = world_.x(ring_);
+  if (segment_distance(ring, hinge, world_.x(b.tip)) < params_.attach_px)  // brought back near the ring
     return dock(part.blade, params_.dock_s, slot_angle(part.blade));
   const ShotVerdict shot = judge_shot(hinge, finite2(v) ? v : glm::vec2{0, 0}, ring, params_.damping_per_s, params_.aim);
   if (shot.capture) dock(part.blade, static_cast<float>(shot.arrive_s), slot_angle(part.blade));
@@ -337,8 +316,7 @@ Pose Fan::cell(int i) const {
 void Fan::on_step() {
   for (Blade& b : blades_) {
     if (!arrived(world_, b.flight)) continue;
-    land(world_, b.flight);
-    for (const Flight& f : b.sub_flight) land(world_, f);
+    land_all(b);
     if (b.docking) {
       b.docking = false, b.attached = true;
       world_.enable(b.hinge, true);
@@ -347,19 +325,32 @@ void Fan::on_step() {
       const Pose c = cell(static_cast<int>(&b - blades_.data()));
       world_.get<PointGoal>(b.hold_pivot).goal = world_.posed(b.body, 0, c);
       world_.get<PointGoal>(b.hold_tip).goal = world_.posed(b.body, 1, c);
-      world_.enable(b.hold_pivot, true);
-      world_.enable(b.hold_tip, true);
+      hold(b, true);
     }
   }
 }
 
+void Fan::hold(Blade& b, bool on) {
+  world_.enable(b.hold_pivot, on);
+  world_.enable(b.hold_tip, on);
+}
+
+void Fan::land_all(Blade& b) {
+  land(world_, b.flight);
+  for (const Flight& f : b.sub_flight) land(world_, f);
+}
+
+void Fan::aim(ConstraintId id, float angle, bool on) {  // an angle spring's goal
+  AngleRange& r = world_.get<AngleRange>(id);
+  r.lo = r.hi = angle;
+  world_.refresh(id);
+  world_.enable(id, on);
+}
+
 void Fan::capture_lock() {
   const float cover = angle({Part::Kind::cover});
-  for (int i = 0; i < blade_count(); ++i) {
-    AngleRange& r = world_.get<AngleRange>(blades_[i].lock);
-    r.lo = r.hi = wrapped_difference(angle({Part::Kind::blade, i}), cover);
-    world_.refresh(blades_[i].lock);
-  }
+  for (int i = 0; i < blade_count(); ++i)
+    aim(blades_[i].lock, wrapped_difference(angle({Part::Kind::blade, i}), cover), true);
 }
 
 bool Fan::set_lock(bool on, std::int64_t t_us) {
@@ -381,18 +372,11 @@ bool Fan::reorient(int i, std::int64_t t_us) {
     return true;
   }
   if (!params_.magic || grid_ || i >= blade_count() || !blades_[i].attached) return false;
-  if (!locked()) capture_lock();
   const float cover = angle({Part::Kind::cover});
   const float goal = -0.5f * kPi - wrapped_difference(angle({Part::Kind::blade, i}), cover);
-  auto aim = [&](ConstraintId id, float a) {
-    AngleRange& r = world_.get<AngleRange>(id);
-    r.lo = r.hi = a;
-    world_.refresh(id);
-    world_.enable(id, true);
-  };
-  aim(reorient_spring_, goal);
+  aim(reorient_spring_, goal, true);
   for (int k = 0; k < blade_count(); ++k)
-    if (blades_[k].attached) aim(blades_[k].turn, goal + wrapped_difference(angle({Part::Kind::blade, k}), cover));
+    aim(blades_[k].turn, goal + wrapped_difference(angle({Part::Kind::blade, k}), cover), blades_[k].attached);
   set_anchor(false);
   reorient_ = i;
   return true;
@@ -406,8 +390,7 @@ bool Fan::set_grid(bool on, std::int64_t t_us) {
   grid_ = on;
   for (int i = 0; i < blade_count(); ++i) {
     Blade& b = blades_[i];
-    world_.enable(b.hold_pivot, false);
-    world_.enable(b.hold_tip, false);
+    hold(b, false);
     if (on) {
       b.attached = b.docking = false;
       world_.enable(b.hinge, false);
@@ -426,55 +409,30 @@ void Fan::resize(float width, float height, std::int64_t t_us) {
   if (!(width > 0 && height > 0 && std::isfinite(width) && std::isfinite(height))) return;
   size_ = {width, height};
   if (!grid_) return;
-  for (int i = 0; i < blade_count(); ++i) {  // re-flow: fly to the new cells
-    world_.enable(blades_[i].hold_pivot, false);
-    world_.enable(blades_[i].hold_tip, false);
-    fly(i, cell(i), params_.grid_s);
-  }
+  for (int i = 0; i < blade_count(); ++i) hold(blades_[i], false), fly(i, cell(i), params_.grid_s);  // re-flow
 }
 
-void Fan::tap(Part part, std::int64_t t_us) {
+void Fan::tap(Part part, std::int64_t t_us) {  // toggle a drift goal: open state or bloom
   advance_to(t_us);
-  if (part.kind == Part::Kind::cover) {
-    ScalarGoal& g = world_.get<ScalarGoal>(open_goal_);
-    g.goal = g.goal > 0.5f ? 0.0f : 1.0f;
-    world_.enable(open_goal_, true);
-  } else if (particles(part)[0] >= 0) {
-    ScalarGoal& g = world_.get<ScalarGoal>(blades_[part.blade].bloom_goal);
-    g.goal = g.goal > 0.5f ? 0.0f : 1.0f;
-  }
+  if (particles(part)[0] < 0) return;
+  const ConstraintId id = part.kind == Part::Kind::cover ? open_goal_ : blades_[part.blade].bloom_goal;
+  ScalarGoal& g = world_.get<ScalarGoal>(id);
+  g.goal = g.goal > 0.5f ? 0.0f : 1.0f;
+  world_.enable(id, true);
 }
 
 void Fan::advance_to(std::int64_t t_us) {
-  const std::int64_t hz = world_.config().step_hz;
-  const std::int64_t target = (t_us / 1000000) * hz + (t_us % 1000000) * hz / 1000000;
-  if (target - world_.steps() > world_.config().max_catch_up_steps) {  // a stall: skip ahead
-    world_.advance_to_us(t_us);
-    return on_step();
-  }
-  while (world_.steps() < target) {  // one step at a time, so arrivals land on their step
-    const std::int64_t n = world_.steps() + 1;
-    world_.advance_to_us((n / hz) * 1000000 + ((n % hz) * 1000000 + hz - 1) / hz);
-    on_step();
-  }
-  world_.advance_to_us(t_us);
+  world_.advance_to_us(t_us, [this] { on_step(); });
 }
 
 bool Fan::at_rest() const {
-  for (const Finger& f : fingers_)
-    if (f.id >= 0) return false;
-  for (const Blade& b : blades_)
-    if (b.docking || (world_.valid(b.flight.first) && world_.get<Telekinesis>(b.flight.first).head.enabled))
-      return false;
-  return world_.at_rest();
+  auto busy = [this](const Blade& b) { return b.docking || world_.get<Telekinesis>(b.flight.first).head.enabled; };
+  const bool touched = std::any_of(fingers_.begin(), fingers_.end(), [](const Finger& f) { return f.id >= 0; });
+  return !touched && std::none_of(blades_.begin(), blades_.end(), busy) && world_.at_rest();
 }
 
 FanSnapshot Fan::snapshot() const {
-  FanSnapshot s;
-  s.t_ms = world_.time() * 1000;
-  s.open = open();
-  s.locked = locked();
-  s.grid = grid_;
+  FanSnapshot s{world_.time() * 1000, open(), locked(), grid_, {}, {}};
   auto fill = [&](BladeSnapshot& o, int id, const std::string& label, Rgb rgb, Part part, float width) {
     const auto [p, q] = particles(part);
     o.id = id, o.label = label, o.rgb = rgb, o.width_px = width;

@@ -20,7 +20,7 @@
 
 #include <glm/vec2.hpp>
 
-#include "physics/fan_catalogue.h"
+#include "physics/catalogue.h"
 #include "physics/fan_snapshot.h"
 #include "physics/magic.h"
 #include "physics/world.h"
@@ -30,23 +30,18 @@ namespace fandeck {
 struct FanParams {
   glm::vec2 ring{640, 640};      // px: the rivet all category blades hinge on
   float cover_deg = -170;        // cover direction at start (pointing left)
-  float blade_length = 300;      // px
-  float blade_width = 60;        // px, at the tip
-  float sub_length = 170;        // px
-  float sub_width = 40;          // px
+  float blade_length = 300, blade_width = 60;  // px (width at the tip)
+  float sub_length = 170, sub_width = 40;      // px
   float sub_hinge = 0.55f;       // where sub-blades hinge along their blade (0 ring, 1 tip)
   float cover_inverse_mass = 0.3f;   // the cover is 3x a blade: it yields to a pushed stack...
   float ring_inverse_mass = 0.005f;  // ...its rivet is 200x: a drag across the cover
                                      // turns it about the ring, a pull along it moves the fan
-  float blade_inverse_mass = 1;
-  float sub_inverse_mass = 2;
-  float open_deg = 12;           // spacing the spread springs aim for when open
-  float min_deg = 6;             // open: neighbours never closer than this
-  float max_deg = 20;            // open: nor further apart than this
-  float closed_deg = 0.5f;       // closed: how loosely blades stack
+  float blade_inverse_mass = 1, sub_inverse_mass = 2;
+  // Open: slots every open_deg, neighbours never closer than min_deg nor
+  // further apart than max_deg; closed: stacked within closed_deg.
+  float open_deg = 12, min_deg = 6, max_deg = 20, closed_deg = 0.5f;
   float sub_open_deg = 8, sub_min_deg = 4, sub_max_deg = 12;  // the same for sub-blades
-  float spread_hz = 2.5f;        // spread springs: the jiggle that settles
-  float spread_zeta = 0.6f;
+  float spread_hz = 2.5f, spread_zeta = 0.6f;  // spread springs: the jiggle that settles
   float drift_s = 0.35f;         // open/close and bloom drift: 90 % in this time
   float damping_per_s = 4;       // air: a flicked blade glides |v| / damping px
   // The paper's design-time sliders, strength in [0, 1] (1 = rigid); exposed
@@ -54,13 +49,12 @@ struct FanParams {
   float lock_strength = 0.85f;
   float reorient_strength = 0.5f;
   float grid_strength = 0.7f;
-  float detach_px = 40;          // pull a blade's gripped point this far past its reach to detach
-  float attach_px = 60;          // let go this close to the ring to re-attach
-  float jerk_px_s = 80;          // the fan's kick when a blade tears off
-  float dock_s = 0.25f;          // time to slot a blade dropped near the ring
+  // Detach: pull a blade's gripped point detach_px past its reach (a finger
+  // on the cover); the fan kicks by jerk_px_s. Re-attach: let go within
+  // attach_px of the ring, and it slots in within dock_s.
+  float detach_px = 40, jerk_px_s = 80, attach_px = 60, dock_s = 0.25f;
   AimCone aim{0.35f, 250, 0.3f}; // lucky shot: 20 degrees either side
-  float grid_s = 0.6f;           // grid flights arrive within this
-  float grid_gap = 16;           // px between grid cells and around them
+  float grid_s = 0.6f, grid_gap = 16;  // grid flights arrive within grid_s; px between cells
   bool magic = true;             // false = scene 0: natural constraints only
   WorldConfig world{.iterations = 8};  // 120 Hz, 8 iterations
 };
@@ -93,8 +87,8 @@ class Fan {
   bool at_rest() const;  // nothing moving, no finger down, nothing in flight
 
   float open() const { return world_.scalar(open_); }
-  // Locked: by set_lock, by two fingers on the cover, or while re-orienting.
-  bool locked() const { return locked_ || reorient_ >= 0 || (params_.magic && cover_fingers() >= 2); }
+  // Locked: by set_lock, or by two fingers on the cover.
+  bool locked() const { return locked_ || (params_.magic && cover_fingers() >= 2); }
   bool grid() const { return grid_; }
   bool attached(int blade) const { return blades_[blade].attached; }
   bool expanded(int blade) const { return world_.get<ScalarGoal>(blades_[blade].bloom_goal).goal > 0.5f; }
@@ -114,11 +108,7 @@ class Fan {
     bool attached = true, docking = false;
     std::vector<int> sub_body;
   };
-  struct Finger {
-    int id = -1;
-    Part part;
-    ConstraintId grip;
-  };
+  struct Finger { int id = -1; Part part; ConstraintId grip; };  // id -1: free slot
 
   int add_blade_body(glm::vec2 pivot, float angle, float length, float inverse_mass);
   void relink();
@@ -127,6 +117,9 @@ class Fan {
   void dock(int b, float seconds, float angle);
   void fly(int b, Pose pose, float seconds);
   void restore_mass(Part part);
+  void hold(Blade& b, bool on);
+  void land_all(Blade& b);
+  void aim(ConstraintId id, float angle, bool on);
   void on_step();
   void capture_lock();
   float slot_angle(int b) const;

@@ -511,6 +511,24 @@ std::int64_t World::advance_to_us(std::int64_t t_us) {
   return n;
 }
 
+std::int64_t World::advance_to_us(std::int64_t t_us, const std::function<void()>& after_step) {
+  const std::int64_t hz = config_.step_hz;
+  const std::int64_t target = (t_us / 1000000) * hz + (t_us % 1000000) * hz / 1000000;
+  if (target - steps_ > config_.max_catch_up_steps) {  // a stall: skip ahead, as above
+    const std::int64_t n = advance_to_us(t_us);
+    if (after_step) after_step();
+    return n;
+  }
+  std::int64_t n = 0;
+  while (steps_ < target) {  // one step at a time
+    const std::int64_t k = steps_ + 1;  // the first microsecond at which step k is due
+    n += advance_to_us((k / hz) * 1000000 + ((k % hz) * 1000000 + hz - 1) / hz);
+    if (after_step) after_step();
+  }
+  advance_to_us(t_us);
+  return n;
+}
+
 std::int64_t World::advance_us(std::int64_t dt_us) {
   if (dt_us <= 0) return 0;
   return advance_to_us(clock_us_ + dt_us);

@@ -163,6 +163,8 @@ class World {
   // --- time (only from the caller) ---
   void step();                                  // one fixed step
   std::int64_t advance_to_us(std::int64_t t_us);  // steps until floor(t * hz) done
+  // The same, calling after_step() after each step (magic that reacts to arrivals).
+  std::int64_t advance_to_us(std::int64_t t_us, const std::function<void()>& after_step);
   std::int64_t advance_us(std::int64_t dt_us);    // relative; chunking-independent
   std::int64_t steps() const { return steps_; }
   std::int64_t clock_us() const { return clock_us_; }

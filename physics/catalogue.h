@@ -1,4 +1,4 @@
-// The fan's content: categories (one blade each) with a label and a colour,
+// Catalogue: the fan deck's content: categories (one blade each) with a label and a colour,
 // each with sub-categories (the blades that bloom from it).
 #pragma once
 

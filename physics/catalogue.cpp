@@ -1,4 +1,4 @@
-#include "physics/fan_catalogue.h"
+#include "physics/catalogue.h"
 
 #include <algorithm>
 
