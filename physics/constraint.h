@@ -69,7 +69,11 @@ struct AngleRange {
   // current sweep direction is treated as immovable, so a push travels down a
   // whole chain of ordered blades in one sweep instead of fading by half per
   // link; alternate sweeps (odd iterations) carry pushes the other way.
+  // Sides of very different mass (over 4x) are weighted by mass as usual.
   bool shock = false;
+  // p and r0 sit on hinges: turn the segments about them (move q and r1 only),
+  // rather than waste half of each correction on a pivot the hinge pulls back.
+  bool hinged = false;
   // Derived by World::refresh(): mid-range direction and half-width, so the
   // solver tests containment with products only, and the bounds' directions
   // to measure a violation from the nearer bound.
@@ -127,6 +131,7 @@ struct Grab {
   std::int32_t a = 0, b = 0;
   float t = 0, offset = 0;
   glm::vec2 target{0, 0};
+  bool hinged = false;  // a sits on a hinge: swing the segment about it, move only b
   ConstraintHead head{};  // last, so designated initialisers can skip it
 };
 

@@ -118,7 +118,9 @@ class World {
   void set_body_velocity(int b, glm::vec2 v);
 
   // --- custom scalar properties (e.g. the fan's open state) ---
-  int add_scalar(float value, float inverse_mass);
+  // A scalar may have hard bounds: constraints that push it stop there and
+  // move their particles instead.
+  int add_scalar(float value, float inverse_mass, float lo = -1e30f, float hi = 1e30f);
   float& scalar(int s) { return s_[s]; }
   float scalar(int s) const { return s_[s]; }
   float scalar_velocity(int s) const;         // per second
@@ -161,6 +163,8 @@ class World {
   // --- time (only from the caller) ---
   void step();                                  // one fixed step
   std::int64_t advance_to_us(std::int64_t t_us);  // steps until floor(t * hz) done
+  // The same, calling after_step() after each step (magic that reacts to arrivals).
+  std::int64_t advance_to_us(std::int64_t t_us, const std::function<void()>& after_step);
   std::int64_t advance_us(std::int64_t dt_us);    // relative; chunking-independent
   std::int64_t steps() const { return steps_; }
   std::int64_t clock_us() const { return clock_us_; }
@@ -211,7 +215,7 @@ class World {
   bool adj_dirty_ = true;
   float decay_ = 1;
   std::vector<Body> bodies_;
-  std::vector<float> s_, sp_, sw_;
+  std::vector<float> s_, sp_, sw_, s_lo_, s_hi_;
   std::vector<std::function<bool(const World&)>> conds_;
   std::vector<std::uint8_t> cond_val_;
   std::vector<Stiffness> stiff_;
