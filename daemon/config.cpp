@@ -236,7 +236,7 @@ void read_fan(Section& root, FanSettings& f) {
   s.number("blade_width_px", f.blade_width_px, 0, 10000, true);
   s.number("sub_blade_length_px", f.sub_blade_length_px, 0, 10000, true);
   s.number("sub_blade_width_px", f.sub_blade_width_px, 0, 10000, true);
-  s.number("open_angle_deg", f.open_angle_deg, 0, 360, true);
+  s.number("open_spacing_deg", f.open_spacing_deg, 0, 90, true);
   s.number("lock_stiffness", f.lock_stiffness, 0, 1);
   s.number("reorient_stiffness", f.reorient_stiffness, 0, 1);
   s.number("grid_stiffness", f.grid_stiffness, 0, 1);
@@ -244,7 +244,8 @@ void read_fan(Section& root, FanSettings& f) {
   s.number("grid_spacing_px", f.grid_spacing_px, 0, 1000);
   s.integer("steps_per_second", f.steps_per_second, 30, 1000);
   s.integer("relaxation_iterations", f.relaxation_iterations, 1, 100);
-  s.number("damping", f.damping, 0, 1, false, true);
+  s.number("damping", f.damping, 0, 100);
+  s.boolean("magic", f.magic);
   s.finish();
 }
 

@@ -7,6 +7,7 @@
 #pragma once
 
 #include <array>
+#include <cmath>
 #include <cstdint>
 #include <iosfwd>
 #include <optional>
@@ -15,32 +16,39 @@
 #include <vector>
 
 #include "gestures/recognizer_config.h"
-#include "physics/fan_catalogue.h"
+#include "physics/catalogue.h"
+#include "physics/fan.h"
 
 namespace fandeck {
 
 // The catalogue (categories, sub-categories, labels, colours) is the fan's
-// own type: physics/fan_catalogue.h. The loader fills it.
+// own type: physics/catalogue.h. The loader fills it.
 
 // The fan's design-time parameters, as plain numbers. The daemon maps them
 // onto the physics model's own parameter struct. Lengths are screen pixels
 // (the world unit of the fan), stiffnesses are the paper's sliders in [0, 1].
+// A float default as the decimal a config file writes (0.85f is not 0.85).
+inline double decimal(float v) { return std::round(static_cast<double>(v) * 1e6) / 1e6; }
+
 struct FanSettings {
+  // Layout on the screen: the kiosk's choice.
   double pivot_x = 0.5;              // fan pivot, fraction of screen width
   double pivot_y = 0.85;             // fan pivot, fraction of screen height
   double blade_length_px = 420;
   double blade_width_px = 84;
   double sub_blade_length_px = 240;
   double sub_blade_width_px = 56;
-  double open_angle_deg = 150;       // total spread of a fully open fan
-  double lock_stiffness = 0.6;       // holds blades where a two-finger lock put them
-  double reorient_stiffness = 0.3;   // turns the fan to face a reader
-  double grid_stiffness = 0.4;       // pulls blades into the grid layout
-  int grid_arrival_ms = 400;         // blades reach their grid cell by then
-  double grid_spacing_px = 24;
-  int steps_per_second = 120;        // fixed physics step
-  int relaxation_iterations = 8;
-  double damping = 0.02;             // velocity lost per step, [0, 1)
+  // Feel: the fan's own defaults (physics/fan.h), tuned by its scenario tests.
+  double open_spacing_deg = decimal(FanParams{}.open_deg);  // between neighbours, fan open
+  double lock_stiffness = decimal(FanParams{}.lock_strength);
+  double reorient_stiffness = decimal(FanParams{}.reorient_strength);
+  double grid_stiffness = decimal(FanParams{}.grid_strength);
+  int grid_arrival_ms = static_cast<int>(FanParams{}.grid_s * 1000 + 0.5f);
+  double grid_spacing_px = decimal(FanParams{}.grid_gap);
+  int steps_per_second = FanParams{}.world.step_hz;
+  int relaxation_iterations = FanParams{}.world.iterations;
+  double damping = decimal(FanParams{}.damping_per_s);      // per second: v decays as e^(-damping t)
+  bool magic = FanParams{}.magic;                  // false: scene 0, natural constraints only
   bool operator==(const FanSettings&) const = default;
 };
 

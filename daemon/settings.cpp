@@ -29,8 +29,11 @@ TableOptions table_options(const Config& c, int width, int height) {
   p.grid_strength = static_cast<float>(f.grid_stiffness);
   p.grid_s = static_cast<float>(f.grid_arrival_ms) / 1000.0f;
   p.grid_gap = static_cast<float>(f.grid_spacing_px);
+  p.open_deg = static_cast<float>(f.open_spacing_deg);
   p.world.step_hz = f.steps_per_second;
   p.world.iterations = f.relaxation_iterations;
+  p.damping_per_s = static_cast<float>(f.damping);
+  p.magic = f.magic;
   return t;
 }
 

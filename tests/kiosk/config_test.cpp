@@ -45,12 +45,11 @@ TEST_CASE("the documented fandeck.toml loads and equals the built-in defaults") 
 
 TEST_CASE("the built-in catalogue is the demo deck of paint colours") {
   const Catalogue c = default_config().catalogue;
+  CHECK(c == demo_catalogue());  // the fan's own demo deck: one owner
   CHECK(c.title == "Paint colours");
-  REQUIRE(c.categories.size() == 8);
+  REQUIRE(c.categories.size() == 12);
   CHECK(c.categories[0].label == "Reds");
-  CHECK(c.categories[0].rgb == std::array<std::uint8_t, 3>{0xc0, 0x39, 0x2b});
-  CHECK(c.categories[0].children.at(0).label == "Crimson");
-  for (const auto& cat : c.categories) CHECK_FALSE(cat.children.empty());
+  for (const auto& cat : c.categories) CHECK(cat.subs.size() == 8);
 }
 
 TEST_CASE("an empty file is the defaults") {
@@ -66,12 +65,11 @@ TEST_CASE("a partial file overrides only the keys it sets") {
   const Config& c = *loaded.config;
   const Config d = default_config();
   CHECK(c.catalogue.title == "Tiles");
-  CHECK(c.catalogue.cover_rgb == std::array<std::uint8_t, 3>{0x10, 0x10, 0x10});
   REQUIRE(c.catalogue.categories.size() == 2);  // replaces the demo deck
   CHECK(c.catalogue.categories[0].rgb == std::array<std::uint8_t, 3>{0xa0, 0x52, 0x2d});
-  REQUIRE(c.catalogue.categories[0].children.size() == 1);
-  CHECK(c.catalogue.categories[0].children[0].label == "Glazed \"blue\"");
-  CHECK(c.catalogue.categories[1].children.empty());
+  REQUIRE(c.catalogue.categories[0].subs.size() == 1);
+  CHECK(c.catalogue.categories[0].subs[0].label == "Glazed \"blue\"");
+  CHECK(c.catalogue.categories[1].subs.empty());
   CHECK(c.fan.lock_stiffness == 1.0);
   CHECK(c.fan.grid_arrival_ms == 250);
   CHECK(c.fan.reorient_stiffness == d.fan.reorient_stiffness);

@@ -1,6 +1,6 @@
 // fandeck-make-tour OUT.yml: writes the bundled demo recording.
 //
-// A scripted visitor tours the fan: open it, leaf a blade, bloom a category,
+// A scripted visitor tours the fan: close and open it, leaf a blade, bloom a category,
 // lock the fan with two fingers and move it, fold the category, tear a blade
 // off while holding the cover and flick it back (a lucky shot), then the grid
 // and back. The visitor looks before touching: every touch point is taken
@@ -106,10 +106,13 @@ int main(int argc, char** argv) {
     return 1;
   }
   Visitor v;
-  v.during(600);
-  v.say("start (closed)");
+  v.during(800);
+  v.say("start (the fan rests open)");
 
-  v.tap(v.on(cover(), 0.7f));  // open
+  v.tap(v.on(cover(), 0.7f));  // close
+  v.during(1400);
+  v.say("tapped the cover: closed");
+  v.tap(v.on(cover(), 0.7f));  // open again
   v.during(1600);
   v.say("tapped the cover: open");
 
