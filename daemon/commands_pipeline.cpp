@@ -105,7 +105,9 @@ void add_pipeline_commands(CLI::App& app, int* result) {
       return;
     }
     tour.headless = tour.fast = tour.until_rest = true;
-    tour.fps = 30;
+    // The tour was recorded for 1920x1080 (the default); PNG encoding
+    // dominates, so 5 frames a second keeps it to about half a minute.
+    tour.fps = 5;
     tour.frames_dir = demo_out + "/frames";
     tour.screenshot = demo_out + "/tour.png";
     tour.dump_state = demo_out + "/state.json";

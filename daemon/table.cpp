@@ -63,6 +63,11 @@ void Table::advance_to(std::int64_t t_us) {
   }
   fan_->advance_to(t_us);
   now_us_ = t_us;
+  const std::uint64_t h = fan_->world().hash();
+  if (h != last_hash_) {
+    last_hash_ = h;
+    still_since_us_ = t_us;
+  }
 }
 
 void Table::feed(const TouchFrame& frame) {
@@ -85,8 +90,9 @@ void Table::feed(const TouchFrame& frame) {
 }
 
 bool Table::at_rest() const {
-  return touches_.empty() && recognizer_->tracked_contacts() == 0 && !recognizer_->next_deadline() &&
-         fan_->at_rest();
+  constexpr std::int64_t still_us = 250'000;
+  const bool fan_still = fan_->at_rest() || now_us_ - still_since_us_ >= still_us;
+  return touches_.empty() && recognizer_->tracked_contacts() == 0 && !recognizer_->next_deadline() && fan_still;
 }
 
 void Table::resize(int width, int height) {

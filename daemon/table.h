@@ -64,6 +64,11 @@ class Table {
   std::unique_ptr<Recognizer> recognizer_;
   std::int64_t now_us_ = 0;
   bool started_ = false;
+  // Rest as seen from outside: no position changed for a while. The
+  // engine's own sleep flag can stay off with nothing moving (a particle
+  // re-woken each step), and the daemon must idle all the same.
+  std::uint64_t last_hash_ = 0;
+  std::int64_t still_since_us_ = 0;
   std::vector<OverlayTouch> touches_;
   std::string last_gesture_;
 };
