@@ -56,7 +56,8 @@ struct FanParams {
   AimCone aim{0.35f, 250, 0.3f}; // lucky shot: 20 degrees either side
   float grid_s = 0.6f, grid_gap = 16;  // grid flights arrive within grid_s; px between cells
   bool magic = true;             // false = scene 0: natural constraints only
-  WorldConfig world{.iterations = 8};  // 120 Hz, 8 iterations
+  // 120 Hz, 8 iterations; rest below 2 px/s (a creep nobody sees) so an idle fan sleeps.
+  WorldConfig world{.iterations = 8, .sleep_speed = 2};
 };
 
 struct Part {

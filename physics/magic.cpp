@@ -102,11 +102,11 @@ void land(World& w, const Flight& f) {
     w.enable({ConstraintKind::telekinesis, f.first.index + k}, false);
 }
 
-bool flying(World& w, const Flight& f) {
+bool flying(const World& w, const Flight& f) {
   return f.body >= 0 && w.valid(f.first) && w.enabled(f.first);
 }
 
-bool arrived(World& w, const Flight& f) {
+bool arrived(const World& w, const Flight& f) {
   return flying(w, f) && w.time() >= w.get<Telekinesis>(f.first).t1;
 }
 

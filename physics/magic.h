@@ -38,8 +38,8 @@ struct Flight {
 Flight add_flight(World& w, int body);
 void fly_body(World& w, const Flight& f, Pose goal, double duration_s);
 void land(World& w, const Flight& f);  // stop holding the body
-bool flying(World& w, const Flight& f);
-bool arrived(World& w, const Flight& f);  // enabled and past its deadline
+bool flying(const World& w, const Flight& f);
+bool arrived(const World& w, const Flight& f);  // enabled and past its deadline
 
 // --- lucky shot ----------------------------------------------------------------
 struct AimCone {

@@ -220,8 +220,11 @@ void World::rebuild_adjacency() {
 }
 
 bool World::at_rest() const {
-  for (std::size_t i = 0; i < x_.size(); ++i)
-    if (w_[i] > 0 && !asleep_[i]) return false;
+  const float eps = config_.sleep_speed * static_cast<float>(substep()), eps2 = eps * eps;
+  for (std::size_t i = 0; i < x_.size(); ++i) {
+    const glm::vec2 d = x_[i] - xp_[i];
+    if (w_[i] > 0 && !asleep_[i] && d.x * d.x + d.y * d.y > eps2) return false;
+  }
   for (std::size_t i = 0; i < s_.size(); ++i)
     if (sw_[i] > 0 && std::fabs(s_[i] - sp_[i]) > 1e-6f) return false;
   return true;

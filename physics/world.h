@@ -103,7 +103,7 @@ class World {
   bool valid_particle(int i) const { return i >= 0 && i < particle_count(); }
   bool resting(int i) const { return asleep_[i] != 0; }
   void wake(int i);
-  bool at_rest() const;                        // every particle and scalar resting
+  bool at_rest() const;  // no particle faster than sleep_speed, no scalar moving
 
   // --- bodies ---
   int add_body(std::span<const glm::vec2> xs, std::span<const float> inverse_masses);
@@ -146,7 +146,7 @@ class World {
   bool valid(ConstraintId id) const;          // refers to an existing record
   ConstraintHead& head(ConstraintId id);      // invalid id: a harmless dummy
   void enable(ConstraintId id, bool on);
-  bool enabled(ConstraintId id) { return head(id).enabled; }
+  bool enabled(ConstraintId id) const { return valid(id) && const_cast<World*>(this)->head(id).enabled; }
   void set_stiffness(ConstraintId id, Stiffness s);
   void refresh(ConstraintId id);              // after editing an AngleRange's lo / hi
   int constraint_count() const;

@@ -228,9 +228,9 @@ TEST_CASE("resting particles sleep, and wake the moment anything pushes them", "
   for (int i = 0; i + 1 < 6; ++i)
     w.add(AngleRange{.p = bl[i + 1].pivot, .q = bl[i + 1].tip, .r0 = bl[i].pivot, .r1 = bl[i].tip,
                      .lo = deg(10), .hi = deg(180), .shock = true});
-  CHECK_FALSE(w.at_rest());
   for (int i = 0; i < 60; ++i) w.step();
   CHECK(w.at_rest());
+  CHECK(w.resting(bl[3].tip));
   const std::uint64_t frozen = w.hash();
   for (int i = 0; i < 60; ++i) w.step();
   CHECK(w.hash() == frozen);  // resting means bit-for-bit still
