@@ -151,7 +151,6 @@ int World::add_particle(glm::vec2 x, float inverse_mass) {
   xp_.push_back(x);
   rest_.push_back({0, 0});
   w_.push_back(inverse_mass);
-  x_end_.push_back(x);
   calm_.push_back(0);
   asleep_.push_back(0);
   return particle_count() - 1;
@@ -573,11 +572,8 @@ void World::integrate(float h) {
   const bool sleep = config_.sleep;
   const std::size_t n = x_.size();
   for (std::size_t i = 0; i < n; ++i) {
+    if (asleep_[i] && sleep) continue;  // frozen until something moves it (and rouses it)
     const glm::vec2 x = x_[i];
-    if (asleep_[i]) {
-      if (sleep && x == x_end_[i] && xp_[i] == x) continue;  // untouched: stays frozen
-      rouse(i);  // written from outside
-    }
     if (w_[i] == 0) {
       xp_[i] = x;
       continue;
@@ -621,7 +617,6 @@ void World::sanitize(float h) {
     }
     x_[i] = x;
     xp_[i] = xp;
-    x_end_[i] = x;
   }
   for (std::size_t i = 0; i < s_.size(); ++i) {
     if (!finite(sp_[i])) sp_[i] = finite(s_[i]) ? s_[i] : 0;

@@ -91,9 +91,9 @@ class World {
   // --- particles (inverse mass 0 = pinned) ---
   int add_particle(glm::vec2 x, float inverse_mass);
   int particle_count() const { return static_cast<int>(x_.size()); }
-  glm::vec2& x(int i) { return x_[i]; }       // writes are noticed at the next step
+  glm::vec2& x(int i) { touch(i); return x_[i]; }  // writable access wakes the particle
   glm::vec2 x(int i) const { return x_[i]; }
-  glm::vec2& x_prev(int i) { return xp_[i]; }
+  glm::vec2& x_prev(int i) { touch(i); return xp_[i]; }
   glm::vec2 x_prev(int i) const { return xp_[i]; }
   float inverse_mass(int i) const { return w_[i]; }
   void set_inverse_mass(int i, float w);
@@ -103,6 +103,7 @@ class World {
   bool valid_particle(int i) const { return i >= 0 && i < particle_count(); }
   bool resting(int i) const { return asleep_[i] != 0; }
   void wake(int i);
+  void touch(int i) { if (asleep_[i]) rouse(i); }  // even a pinned particle
   bool at_rest() const;  // no particle faster than sleep_speed, no scalar moving
 
   // --- bodies ---
@@ -192,7 +193,7 @@ class World {
                                       : std::is_same_v<C, Bounds>     ? 3
                                                                       : -1;
   void rebuild_adjacency();
-  void rouse(int i);     // a resting particle moves: wake it and its records
+  void rouse(int i);     // a resting particle moves: wake it and its records (public via touch)
   void rouse_all();
   int stiffness_index(Stiffness s);
   void derive(AngleRange& c) const;
@@ -206,7 +207,6 @@ class World {
   WorldConfig config_;
   std::vector<glm::vec2> x_, xp_, rest_;
   std::vector<float> w_;
-  std::vector<glm::vec2> x_end_;       // x after the last substep: spots outside writes
   std::vector<std::uint16_t> calm_;    // substeps in a row below sleep_speed
   std::vector<std::uint8_t> asleep_;
   std::uint16_t calm_needed_ = 30;

@@ -66,14 +66,18 @@ int main() {
     }
     tb.fan.finger_end(1, last, {0, 0}, tb.t);
     const double released = tb.t;
-    while (!tb.fan.at_rest() && tb.t - released < 10e6) tb.run(1.0 / 120);
+    do tb.run(1.0 / 120); while (!tb.fan.at_rest() && tb.t - released < 10e6);
     out["drag_lag_px"] = sum / n;
     out["drag_lag_max_px"] = worst;
     out["settle_after_leaf_ms"] = (tb.t - released) / 1000.0;
     const double tapped = tb.t;
     tb.fan.tap({Part::Kind::cover}, tb.t);
-    while (!tb.fan.at_rest() && tb.t - tapped < 10e6) tb.run(1.0 / 120);
+    do tb.run(1.0 / 120); while (!tb.fan.at_rest() && tb.t - tapped < 10e6);
     out["settle_after_close_ms"] = (tb.t - tapped) / 1000.0;
+    const double reopened = tb.t;
+    tb.fan.tap({Part::Kind::cover}, tb.t);
+    do tb.run(1.0 / 120); while (!tb.fan.at_rest() && tb.t - reopened < 10e6);
+    out["settle_after_open_ms"] = (tb.t - reopened) / 1000.0;
   }
 
   // Ordering: 10^5 random drags of random blades, checked after every step.

@@ -191,7 +191,7 @@ int main() {
                   {"mouse_joint_hz", 5.0}, {"mouse_joint_damping_ratio", 0.7}};
   out["rig"] = {{"blade_length_px", kLength}, {"span_deg", 300}, {"limit_deg", 20},
                 {"min_delta", "half the rest spacing"}, {"finger_speed_px_s", kSpeed},
-                {"finger_sweep_deg", 15}, {"repeats", 3}};
+                {"finger_sweep_deg", 15}, {"repeats", 5}};
   const float dt = 1.0f / defaults.step_hz;
   for (int n : {10, 100, 1000, 10000}) {
     const int steps = std::max(60, 2000000 / (n + 100));
@@ -200,7 +200,7 @@ int main() {
     Box2dRig b(n, dt);
     a.step();  // the first step is untimed (Box2D builds its contacts/islands)
     b.step();
-    for (int r = 0; r < 3; ++r) {  // interleaved, keep the fastest run of each
+    for (int r = 0; r < 5; ++r) {  // interleaved, keep the fastest run of each
       ours = std::min(ours, time_steps(a, steps));
       theirs = std::min(theirs, time_steps(b, steps));
     }
