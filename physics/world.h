@@ -17,7 +17,7 @@
 // Magic is just more constraints and deliberate writes to x / x_prev:
 // teleport (move both: no velocity), set_velocity (move x_prev: a flick),
 // Grab (a finger's super-strength grip), Telekinesis (arrive by a deadline),
-// morph(), and lucky shots (physics/lucky_shot.h).
+// morph(), and lucky shots (judge_shot in physics/magic.h).
 //
 // Writing a new constraint takes a few lines: a function and a slot.
 //
