@@ -35,7 +35,7 @@ Bindings bindings_of(int code) {
 void Binding::track(const Contact& c, glm::vec2 p, int part, std::int64_t t_us) {
   if (c.state == ContactState::up) {
     auto it = contacts_.find(c.id);
-    if (it != contacts_.end() && it->second.holding) fan_.finger_end(c.id, p, {0, 0}, t_us);
+    if (it != contacts_.end() && it->second.holding) fan_.finger_end(c.id, p, {0, 0}, t_us - skew_us);
     contacts_.erase(c.id);
     return;
   }
@@ -46,12 +46,12 @@ void Binding::track(const Contact& c, glm::vec2 p, int part, std::int64_t t_us) 
 
 void Binding::hold_cover(std::int32_t id, Touch& t, std::int64_t t_us) {
   if (t.holding) return;
-  t.holding = fan_.finger_begin(id, part_of(0), t.at, t_us);
+  t.holding = fan_.finger_begin(id, part_of(0), t.at, t_us - skew_us);
 }
 
 void Binding::apply(const Gesture& g, glm::vec2 screen) {
   const Part part = part_of(g.part);
-  const std::int64_t t = g.t_us;
+  const std::int64_t t = g.t_us - skew_us;  // on the fan's clock
   const glm::vec2 at{static_cast<float>(g.nx * screen.x), static_cast<float>(g.ny * screen.y)};
   const glm::vec2 from{static_cast<float>(g.nx0 * screen.x), static_cast<float>(g.ny0 * screen.y)};
   const glm::vec2 velocity{static_cast<float>(g.vnx_s * screen.x), static_cast<float>(g.vny_s * screen.y)};
@@ -62,7 +62,7 @@ void Binding::apply(const Gesture& g, glm::vec2 screen) {
       // holds the cover, which is what lets the blade tear off.
       if (part.kind == Part::Kind::blade)
         for (auto& [id, touch] : contacts_)
-          if (touch.part == 0 && id != lead) hold_cover(id, touch, t);
+          if (touch.part == 0 && id != lead) hold_cover(id, touch, g.t_us);
       // Grab where the finger landed, then follow it to where it is now.
       if (auto it = contacts_.find(lead); it != contacts_.end() && it->second.holding) it->second.holding = false;
       fan_.finger_begin(lead, part, from, t);
@@ -104,7 +104,7 @@ void Binding::apply(const Gesture& g, glm::vec2 screen) {
       // Both fingers grip the cover: moving and turning the pair moves and
       // turns the locked fan.
       for (std::int32_t id : pair_)
-        if (auto it = contacts_.find(id); it != contacts_.end()) hold_cover(id, it->second, t);
+        if (auto it = contacts_.find(id); it != contacts_.end()) hold_cover(id, it->second, g.t_us);
       break;
     case GestureType::hold2_end:
       for (std::int32_t id : pair_)
@@ -123,7 +123,7 @@ void Binding::apply(const Gesture& g, glm::vec2 screen) {
 
 void Binding::frame(std::int64_t t_us) {
   for (auto& [id, touch] : contacts_)
-    if (touch.holding) fan_.finger_move(id, touch.at, t_us);
+    if (touch.holding) fan_.finger_move(id, touch.at, t_us - skew_us);
 }
 
 }  // namespace fandeck

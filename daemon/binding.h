@@ -36,6 +36,10 @@ class Binding {
  public:
   explicit Binding(Fan& fan) : fan_(fan) {}
 
+  // The fan's clock runs behind the events' by the idle time the table
+  // skipped (see Table::advance_to); times given to the fan subtract it.
+  std::int64_t skew_us = 0;
+
   // Latest screen position of every contact (the binding grabs with real
   // finger positions, not only the gesture's summary).
   // `part` is where the contact landed (the recogniser's hit test).

@@ -45,7 +45,9 @@ class Commands : public ControlHandler {
 
   nlohmann::json handle(const ControlCommand& c) override {
     Fan& fan = table_.fan();
-    const std::int64_t t = table_.now_us();
+    const std::int64_t t = table_.fan_now_us();
+    changed_ = true;
+    table_.poke();
     const Part cover{Part::Kind::cover, -1, -1};
     switch (c.verb) {
       // A tap on the cover toggles; open and close only tap when needed.
@@ -87,6 +89,9 @@ class Commands : public ControlHandler {
   LiveConfig& config_;
   std::ostream& log_;
   bool& reload_;
+
+ public:
+  bool changed_ = false;  // a command acted on the fan: draw and step again
 };
 
 std::unique_ptr<TouchSource> open_touch(const TouchSettings& t, std::ostream& log) {
@@ -216,6 +221,10 @@ int run(const RunOptions& o, std::ostream& log) {
     fds.insert(fds.end(), cfds.begin(), cfds.end());
     ::poll(fds.data(), fds.size(), timeout);
     now = monotonic_us();
+    // Bring the table to now before anything acts on it, so a command or a
+    // key after an idle spell happens now, not when it fell asleep (at rest
+    // this costs nothing: the idle time is skipped, not stepped).
+    table.advance_to(now);
 
     if (fds[0].revents & POLLIN) {
       if (signals.take(SIGTERM) || signals.take(SIGINT)) quit = true;
@@ -234,6 +243,10 @@ int run(const RunOptions& o, std::ostream& log) {
       if (!frames.empty()) dirty = true;
     }
     control->handle_ready(fds, now / 1000, commands);
+    if (commands.changed_) {
+      commands.changed_ = false;
+      dirty = true;
+    }
 
     SDL_Event ev;
     while (SDL_PollEvent(&ev)) {
@@ -246,17 +259,18 @@ int run(const RunOptions& o, std::ostream& log) {
           break;
         case SDL_KEYDOWN:
           switch (ev.key.keysym.sym) {
-            case SDLK_l: table.fan().set_lock(!table.fan().locked(), table.now_us()); break;
-            case SDLK_g: table.fan().set_grid(!table.fan().grid(), table.now_us()); break;
+            case SDLK_l: table.fan().set_lock(!table.fan().locked(), table.fan_now_us()); break;
+            case SDLK_g: table.fan().set_grid(!table.fan().grid(), table.fan_now_us()); break;
             case SDLK_r: {
               const int n = table.fan().blade_count();
-              if (n) table.fan().reorient(reorient_next++ % n, table.now_us());
+              if (n) table.fan().reorient(reorient_next++ % n, table.fan_now_us());
               break;
             }
             case SDLK_o: overlay_on = !overlay_on; break;
             case SDLK_ESCAPE: if (ropt.target == Target::window) quit = true; break;
             default: break;
           }
+          table.poke();
           dirty = true;
           break;
         case SDL_MOUSEBUTTONDOWN:

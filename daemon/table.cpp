@@ -11,8 +11,14 @@ void Table::reconfigure(const TableOptions& options) {
 
 void Table::build() {
   fan_ = std::make_unique<Fan>(options_.catalogue, options_.fan);
-  fan_->resize(static_cast<float>(options_.width), static_cast<float>(options_.height), now_us_);
+  fan_->resize(static_cast<float>(options_.width), static_cast<float>(options_.height), 0);
+  // A new fan settles into its layout before anyone sees it (at most 3 s
+  // of its own time); its clock then runs behind the events' by now.
+  std::int64_t settled = 0;
+  for (; settled < 3'000'000 && !fan_->at_rest(); settled += 50'000) fan_->advance_to(settled);
+  skew_us_ = now_us_ - settled;
   binding_ = std::make_unique<Binding>(*fan_);
+  binding_->skew_us = skew_us_;
   // Touches land on whatever part of the fan is under them at that moment.
   HitTest hit = [this](const Contact& c) { return part_code(fan_->hit_test(to_screen(c.nx, c.ny))); };
   recognizer_ = std::make_unique<Recognizer>(options_.gestures, hit, bindings_of);
@@ -40,6 +46,7 @@ void Table::handle(std::vector<Gesture>& gestures) {
     g.vnx_s = vx;
     g.vny_s = vy;
     binding_->apply(g, screen);
+    poke();
     last_gesture_ = std::string(to_string(g.type));
     if (on_gesture) on_gesture(g);
   }
@@ -47,27 +54,29 @@ void Table::handle(std::vector<Gesture>& gestures) {
 }
 
 void Table::advance_to(std::int64_t t_us) {
-  if (!started_) {
+  if (!started_) {  // the events' clock starts with the first event
     started_ = true;
+    skew_us_ += t_us - now_us_;
     now_us_ = t_us;
-    fan_->advance_to(t_us);
+    binding_->skew_us = skew_us_;
   }
   if (t_us < now_us_) return;  // time never runs backwards
+  if (at_rest()) {
+    skew_us_ += t_us - now_us_;
+    binding_->skew_us = skew_us_;
+    now_us_ = t_us;
+    return;
+  }
   std::vector<Gesture> out;
   for (int guard = 0; guard < 1000; ++guard) {
     auto d = recognizer_->next_deadline();
     if (!d || *d > t_us) break;
-    fan_->advance_to(*d);
+    fan_->advance_to(*d - skew_us_);
     recognizer_->tick(*d, out);
     handle(out);
   }
-  fan_->advance_to(t_us);
+  fan_->advance_to(t_us - skew_us_);
   now_us_ = t_us;
-  const std::uint64_t h = fan_->world().hash();
-  if (h != last_hash_) {
-    last_hash_ = h;
-    still_since_us_ = t_us;
-  }
 }
 
 void Table::feed(const TouchFrame& frame) {
@@ -90,15 +99,15 @@ void Table::feed(const TouchFrame& frame) {
 }
 
 bool Table::at_rest() const {
-  constexpr std::int64_t still_us = 250'000;
-  const bool fan_still = fan_->at_rest() || now_us_ - still_since_us_ >= still_us;
-  return touches_.empty() && recognizer_->tracked_contacts() == 0 && !recognizer_->next_deadline() && fan_still;
+  return now_us_ >= busy_until_us_ && touches_.empty() && recognizer_->tracked_contacts() == 0 &&
+         !recognizer_->next_deadline() && fan_->at_rest();
 }
 
 void Table::resize(int width, int height) {
   options_.width = width;
   options_.height = height;
-  fan_->resize(static_cast<float>(width), static_cast<float>(height), now_us_);
+  fan_->resize(static_cast<float>(width), static_cast<float>(height), fan_now_us());
+  poke();
 }
 
 Overlay Table::overlay() const {

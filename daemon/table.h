@@ -35,12 +35,21 @@ class Table {
 
   // Advances to the frame's time (timeouts, physics), then applies it.
   void feed(const TouchFrame& frame);
-  // Fires the recogniser's timeouts and steps the fan up to t_us.
+  // Fires the recogniser's timeouts and steps the fan up to t_us. While the
+  // table rests, time passes without steps: a kiosk may idle for hours, and
+  // stepping through them at the next touch would stall it.
   void advance_to(std::int64_t t_us);
   // Nothing moves, nobody touches, no timeout is pending: stop stepping.
   bool at_rest() const;
   std::optional<std::int64_t> next_deadline() const { return recognizer_->next_deadline(); }
   std::int64_t now_us() const { return now_us_; }
+  // The fan's clock: the events' clock less the idle time skipped. Give
+  // this to the fan's intents when calling them directly.
+  std::int64_t fan_now_us() const { return now_us_ - skew_us_; }
+
+  // Something acted on the fan directly (a control command, a key): keep
+  // stepping a while, since the fan only reports motion once it has moved.
+  void poke() { busy_until_us_ = now_us_ + 100'000; }
 
   void resize(int width, int height);
   // A reloaded configuration: the fan starts afresh with it (touches in
@@ -64,11 +73,8 @@ class Table {
   std::unique_ptr<Recognizer> recognizer_;
   std::int64_t now_us_ = 0;
   bool started_ = false;
-  // Rest as seen from outside: no position changed for a while. The
-  // engine's own sleep flag can stay off with nothing moving (a particle
-  // re-woken each step), and the daemon must idle all the same.
-  std::uint64_t last_hash_ = 0;
-  std::int64_t still_since_us_ = 0;
+  std::int64_t skew_us_ = 0;  // idle time not simulated (events' clock - fan's clock)
+  std::int64_t busy_until_us_ = 0;  // an intent was just given: not at rest before this
   std::vector<OverlayTouch> touches_;
   std::string last_gesture_;
 };
