@@ -1,6 +1,7 @@
 #include "daemon/cli_input.h"
 
 #include <cstdio>
+#include <iostream>
 
 namespace fandeck {
 
@@ -16,6 +17,12 @@ bool parse_size(const std::string& s, double& w, double& h) {
   if (std::sscanf(s.c_str(), "%lf%c%lf%c", &w, &x, &h, &extra) != 3 || (x != 'x' && x != 'X'))
     return false;
   return w > 0 && h > 0 && w < 1e5 && h < 1e5;
+}
+
+int finish(const Recording& rec, const char* kept) {
+  if (!rec.damage) return 0;
+  std::cerr << *rec.damage << " (" << kept << " the events before it)\n";
+  return 2;
 }
 
 Recording open_recording(const InputArgs& a, DecoderOptions& options) {

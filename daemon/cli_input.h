@@ -19,6 +19,10 @@ void add_input_args(CLI::App* cmd, InputArgs& a);
 // "WxH" with positive numbers (millimetres or pixels).
 bool parse_size(const std::string& s, double& w, double& h);
 
+// The exit code once a command has used `rec`: 0, or 2 when it was damaged
+// (after saying where, and that `kept` was done with what came before).
+int finish(const Recording& rec, const char* kept);
+
 // Reads the recording; throws InputError (also for a bad --surface-mm).
 Recording open_recording(const InputArgs& a, DecoderOptions& options);
 

@@ -25,11 +25,7 @@ int gestures(const InputArgs& a, const std::string& size) {
     Recognizer r;
     for (const Gesture& g : recognise_all(r, frames)) std::cout << to_json(g, screen).dump() << '\n';
     std::cout.flush();
-    if (rec.damage) {
-      std::cerr << *rec.damage << " (recognised the frames before it)\n";
-      return exit_bad_input;
-    }
-    return exit_ok;
+    return finish(rec, "recognised");
   } catch (const InputError& e) {
     std::cerr << e.what() << '\n';
     return exit_bad_input;

@@ -24,12 +24,7 @@ int frames(const InputArgs& a) {
     for (const RawEvent& e : rec.events)
       if (auto f = decoder.feed(e)) std::cout << to_json(*f).dump() << '\n';
     std::cout.flush();
-    if (rec.damage) {
-      std::cerr << *rec.damage << " (decoded " << rec.events.size()
-                << " events up to here; the rest is lost)\n";
-      return exit_bad_input;
-    }
-    return exit_ok;
+    return finish(rec, "decoded");
   } catch (const InputError& e) {
     std::cerr << e.what() << '\n';
     return exit_bad_input;
@@ -49,11 +44,7 @@ int convert(const InputArgs& a, const std::string& out_path, bool slots) {
       }
     }
     write_libinput_record(rec, out_path == "-" ? std::cout : file);
-    if (rec.damage) {
-      std::cerr << *rec.damage << " (converted the events before it)\n";
-      return exit_bad_input;
-    }
-    return exit_ok;
+    return finish(rec, "converted");
   } catch (const InputError& e) {
     std::cerr << e.what() << '\n';
     return exit_bad_input;

@@ -187,7 +187,8 @@ int run(const RunOptions& o, std::ostream& log) {
   const std::int64_t start_us = monotonic_us();
   bool dirty = true, quit = false, mouse_down = false;
   constexpr std::int64_t frame_us = 1'000'000 / 60;
-  std::int64_t last_draw_us = 0;
+  std::int64_t last_draw_us = 0, last_input_us = 0;
+  double fps = 60;  // smoothed, for the overlay
   int reorient_next = 0;
   std::vector<TouchFrame> frames;
   while (!quit) {
@@ -240,7 +241,10 @@ int run(const RunOptions& o, std::ostream& log) {
       frames.clear();
       touch->read(frames);
       for (const TouchFrame& f : frames) table.feed(f);
-      if (!frames.empty()) dirty = true;
+      if (!frames.empty()) {
+        dirty = true;
+        last_input_us = frames.back().t_us;  // the kernel's stamp, on CLOCK_MONOTONIC
+      }
     }
     control->handle_ready(fds, now / 1000, commands);
     if (commands.changed_) {
@@ -309,6 +313,12 @@ int run(const RunOptions& o, std::ostream& log) {
     if (dirty || !table.at_rest()) {
       table.advance_to(monotonic_us());
       Overlay ov = table.overlay();
+      if (overlay_on) {
+        const std::int64_t t = monotonic_us();
+        if (last_draw_us > 0 && t > last_draw_us) fps = 0.9 * fps + 0.1 * (1e6 / static_cast<double>(t - last_draw_us));
+        ov.fps = fps;
+        ov.latency_ms = last_input_us > 0 ? static_cast<double>(t - last_input_us) / 1000.0 : -1;
+      }
       renderer->draw(table.snapshot(), overlay_on ? &ov : nullptr);
       renderer->present();  // waits for vsync on a real display
       last_draw_us = monotonic_us();

@@ -9,7 +9,8 @@ rm -rf "$stage"
 DESTDIR="$stage" cmake --install "$build" > "$stage.log" 2>&1 || { cat "$stage.log"; fail "cmake --install"; }
 
 for f in "$bindir/fandeck" "$unitdir/fandeck.service" "$sysusersdir/fandeck.conf" \
-         "$rulesdir/70-fandeck.rules" "$sysconfdir/fandeck/fandeck.toml"; do
+         "$rulesdir/70-fandeck.rules" "$sysconfdir/fandeck/fandeck.toml" \
+         "$prefix/share/fandeck/tour.yml"; do
   [ -f "$stage$f" ] || fail "missing $f"
   echo "installed $f"
 done
