@@ -32,6 +32,11 @@ add_library(fandeck_daemon STATIC
   snapshot_json.cpp
   replay.cpp
   run.cpp
+  run_schedule.cpp
+  run_sources.cpp
+  run_tables.cpp
+  run_display.cpp
+  run_control.cpp
   commands_pipeline.cpp
 )
 target_include_directories(fandeck_daemon PUBLIC ${PROJECT_SOURCE_DIR})

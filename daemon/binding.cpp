@@ -32,26 +32,25 @@ Bindings bindings_of(int code) {
   return b;
 }
 
-void Binding::track(const Contact& c, glm::vec2 p, int part, std::int64_t t_us) {
+void Binding::track(const Contact& c, glm::vec2 p, int part, std::int64_t t) {
   if (c.state == ContactState::up) {
     auto it = contacts_.find(c.id);
-    if (it != contacts_.end() && it->second.holding) fan_.finger_end(c.id, p, {0, 0}, t_us - skew_us);
+    if (it != contacts_.end() && it->second.holding) fan_.finger_end(c.id, p, {0, 0}, t);
     contacts_.erase(c.id);
     return;
   }
-  Touch& t = contacts_[c.id];
-  if (c.state == ContactState::down) t.part = part;
-  t.at = p;
+  Touch& touch = contacts_[c.id];
+  if (c.state == ContactState::down) touch.part = part;
+  touch.at = p;
 }
 
-void Binding::hold_cover(std::int32_t id, Touch& t, std::int64_t t_us) {
-  if (t.holding) return;
-  t.holding = fan_.finger_begin(id, part_of(0), t.at, t_us - skew_us);
+void Binding::hold_cover(std::int32_t id, Touch& touch, std::int64_t t) {
+  if (touch.holding) return;
+  touch.holding = fan_.finger_begin(id, part_of(0), touch.at, t);
 }
 
-void Binding::apply(const Gesture& g, glm::vec2 screen) {
+void Binding::apply(const Gesture& g, glm::vec2 screen, std::int64_t t) {
   const Part part = part_of(g.part);
-  const std::int64_t t = g.t_us - skew_us;  // on the fan's clock
   const glm::vec2 at{static_cast<float>(g.nx * screen.x), static_cast<float>(g.ny * screen.y)};
   const glm::vec2 from{static_cast<float>(g.nx0 * screen.x), static_cast<float>(g.ny0 * screen.y)};
   const glm::vec2 velocity{static_cast<float>(g.vnx_s * screen.x), static_cast<float>(g.vny_s * screen.y)};
@@ -62,7 +61,7 @@ void Binding::apply(const Gesture& g, glm::vec2 screen) {
       // holds the cover, which is what lets the blade tear off.
       if (part.kind == Part::Kind::blade)
         for (auto& [id, touch] : contacts_)
-          if (touch.part == 0 && id != lead) hold_cover(id, touch, g.t_us);
+          if (touch.part == 0 && id != lead) hold_cover(id, touch, t);
       // Grab where the finger landed, then follow it to where it is now.
       if (auto it = contacts_.find(lead); it != contacts_.end() && it->second.holding) it->second.holding = false;
       fan_.finger_begin(lead, part, from, t);
@@ -104,7 +103,7 @@ void Binding::apply(const Gesture& g, glm::vec2 screen) {
       // Both fingers grip the cover: moving and turning the pair moves and
       // turns the locked fan.
       for (std::int32_t id : pair_)
-        if (auto it = contacts_.find(id); it != contacts_.end()) hold_cover(id, it->second, g.t_us);
+        if (auto it = contacts_.find(id); it != contacts_.end()) hold_cover(id, it->second, t);
       break;
     case GestureType::hold2_end:
       for (std::int32_t id : pair_)
@@ -121,9 +120,9 @@ void Binding::apply(const Gesture& g, glm::vec2 screen) {
   }
 }
 
-void Binding::frame(std::int64_t t_us) {
+void Binding::frame(std::int64_t t) {
   for (auto& [id, touch] : contacts_)
-    if (touch.holding) fan_.finger_move(id, touch.at, t_us - skew_us);
+    if (touch.holding) fan_.finger_move(id, touch.at, t);
 }
 
 }  // namespace fandeck

@@ -36,18 +36,17 @@ class Binding {
  public:
   explicit Binding(Fan& fan) : fan_(fan) {}
 
-  // The fan's clock runs behind the events' by the idle time the table
-  // skipped (see Table::advance_to); times given to the fan subtract it.
-  std::int64_t skew_us = 0;
-
+  // Every `fan_t_us` is on the fan's clock, which the Table owns (it runs
+  // behind the events' clock by the idle time skipped; see Table::fan_time).
+  //
   // Latest screen position of every contact (the binding grabs with real
   // finger positions, not only the gesture's summary).
   // `part` is where the contact landed (the recogniser's hit test).
-  void track(const Contact& c, glm::vec2 screen_px, int part, std::int64_t t_us);
-  void apply(const Gesture& g, glm::vec2 screen_size);
+  void track(const Contact& c, glm::vec2 screen_px, int part, std::int64_t fan_t_us);
+  void apply(const Gesture& g, glm::vec2 screen_size, std::int64_t fan_t_us);
   // Once per frame, after the gestures: fingers holding the cover follow
   // their contacts.
-  void frame(std::int64_t t_us);
+  void frame(std::int64_t fan_t_us);
 
  private:
   struct Touch {
@@ -55,7 +54,7 @@ class Binding {
     int part = -1;
     bool holding = false;  // a fan finger on the cover that is not a drag
   };
-  void hold_cover(std::int32_t id, Touch& t, std::int64_t t_us);
+  void hold_cover(std::int32_t id, Touch& t, std::int64_t fan_t_us);
 
   Fan& fan_;
   std::map<std::int32_t, Touch> contacts_;  // id -> where it is, what it landed on

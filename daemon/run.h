@@ -1,12 +1,18 @@
-// `fandeck run`: the kiosk's main loop.
+// `fandeck run`: the kiosk's main loop, in parts with one concern each,
+// around one poll():
 //
-// One poll() over the touch source, the signal pipe and the control socket;
-// SDL's events are pumped on each wake-up. While anything moves it steps
-// the fan to the monotonic clock and presents each frame with vsync; at rest
-// with nobody touching it sleeps in poll() (SDL is pumped four times a
-// second), so idle CPU is near zero. Touch comes from one source only: SDL's
-// own touch and mouse-from-touch events are switched off and its finger
-// events ignored (on KMSDRM SDL opens the input devices itself).
+//   Schedule (run_schedule.h)  the poll() and its timers: each part says what
+//                              it waits for and by when it must run again
+//   Sources  (run_sources.h)   the touchscreens: open, retry, read, feed
+//   Tables   (run_tables.h)    the tables and the running configuration;
+//                              reloads land in Tables::apply
+//   Display  (run_display.h)   the screen: SDL's events and every draw and
+//                              present decision
+//   Control  (run_control.h)   the operator: control socket, signals, systemd
+//
+// While anything moves it steps the fan to the monotonic clock and presents
+// each frame with vsync; at rest with nobody touching it sleeps in poll()
+// (SDL is pumped four times a second), so idle CPU is near zero.
 #pragma once
 
 #include <iosfwd>

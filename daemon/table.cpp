@@ -18,7 +18,6 @@ void Table::build() {
   for (; settled < 3'000'000 && !fan_->at_rest(); settled += 50'000) fan_->advance_to(settled);
   skew_us_ = now_us_ - settled;
   binding_ = std::make_unique<Binding>(*fan_);
-  binding_->skew_us = skew_us_;
   // Touches land on whatever part of the fan is under them at that moment.
   HitTest hit = [this](const Contact& c) { return part_code(fan_->hit_test(to_screen(c.nx, c.ny))); };
   recognizer_ = std::make_unique<Recognizer>(options_.gestures, hit, bindings_of);
@@ -45,7 +44,7 @@ void Table::handle(std::vector<Gesture>& gestures) {
     g.ny0 = p0.y / screen.y;
     g.vnx_s = vx;
     g.vny_s = vy;
-    binding_->apply(g, screen);
+    binding_->apply(g, screen, fan_time(g.t_us));
     poke();
     last_gesture_ = std::string(to_string(g.type));
     if (on_gesture) on_gesture(g);
@@ -58,12 +57,10 @@ void Table::advance_to(std::int64_t t_us) {
     started_ = true;
     skew_us_ += t_us - now_us_;
     now_us_ = t_us;
-    binding_->skew_us = skew_us_;
   }
   if (t_us < now_us_) return;  // time never runs backwards
   if (at_rest()) {
     skew_us_ += t_us - now_us_;
-    binding_->skew_us = skew_us_;
     now_us_ = t_us;
     return;
   }
@@ -71,11 +68,11 @@ void Table::advance_to(std::int64_t t_us) {
   for (int guard = 0; guard < 1000; ++guard) {
     auto d = recognizer_->next_deadline();
     if (!d || *d > t_us) break;
-    fan_->advance_to(*d - skew_us_);
+    fan_->advance_to(fan_time(*d));
     recognizer_->tick(*d, out);
     handle(out);
   }
-  fan_->advance_to(t_us - skew_us_);
+  fan_->advance_to(fan_time(t_us));
   now_us_ = t_us;
 }
 
@@ -89,13 +86,13 @@ void Table::feed(const TouchFrame& frame) {
   for (const Contact& c : frame.contacts) {
     glm::vec2 p = to_screen(c.nx, c.ny);
     if (c.state != ContactState::up)
-      binding_->track(c, p, c.state == ContactState::down ? part_code(fan_->hit_test(p)) : -1, frame.t_us);
+      binding_->track(c, p, c.state == ContactState::down ? part_code(fan_->hit_test(p)) : -1, fan_time(frame.t_us));
     if (c.state != ContactState::up && !c.palm) touches_.push_back({c.id, p});
   }
   handle(out);
   for (const Contact& c : frame.contacts)
-    if (c.state == ContactState::up) binding_->track(c, to_screen(c.nx, c.ny), -1, frame.t_us);
-  binding_->frame(frame.t_us);
+    if (c.state == ContactState::up) binding_->track(c, to_screen(c.nx, c.ny), -1, fan_time(frame.t_us));
+  binding_->frame(fan_time(frame.t_us));
 }
 
 bool Table::at_rest() const {

@@ -43,9 +43,11 @@ class Table {
   bool at_rest() const;
   std::optional<std::int64_t> next_deadline() const { return recognizer_->next_deadline(); }
   std::int64_t now_us() const { return now_us_; }
-  // The fan's clock: the events' clock less the idle time skipped. Give
-  // this to the fan's intents when calling them directly.
-  std::int64_t fan_now_us() const { return now_us_ - skew_us_; }
+  // The fan's clock: the events' clock less the idle time skipped. The
+  // table is its one owner; give fan_now_us() to the fan's intents when
+  // calling them directly.
+  std::int64_t fan_time(std::int64_t events_t_us) const { return events_t_us - skew_us_; }
+  std::int64_t fan_now_us() const { return fan_time(now_us_); }
 
   // Something acted on the fan directly (a control command, a key): keep
   // stepping a while, since the fan only reports motion once it has moved.

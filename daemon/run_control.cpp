@@ -1,0 +1,111 @@
+#include "daemon/run_control.h"
+
+#include <signal.h>
+
+#include <ostream>
+
+#include "daemon/gesture_json.h"
+#include "daemon/run_display.h"
+#include "daemon/run_schedule.h"
+#include "daemon/run_tables.h"
+#include "daemon/snapshot_json.h"
+
+namespace fandeck {
+
+namespace {
+
+// The control socket's commands, executed on the tables and the screen.
+class Commands : public ControlHandler {
+ public:
+  Commands(Tables& tables, Display& display) : tables_(tables), display_(display) {}
+
+  nlohmann::json handle(const ControlCommand& c) override {
+    Table& table = tables_.table();
+    Fan& fan = table.fan();
+    const std::int64_t t = table.fan_now_us();
+    display_.invalidate();  // a command may act on the fan: draw and step again
+    table.poke();
+    const Part cover{Part::Kind::cover, -1, -1};
+    switch (c.verb) {
+      // A tap on the cover toggles; open and close only tap when needed.
+      case ControlCommand::Verb::open: if (fan.open() < 0.5f) fan.tap(cover, t); break;
+      case ControlCommand::Verb::close: if (fan.open() >= 0.5f) fan.tap(cover, t); break;
+      case ControlCommand::Verb::lock:
+        if (!fan.set_lock(c.on, t)) return refuse("the lock is not available");
+        break;
+      case ControlCommand::Verb::grid: fan.set_grid(c.on, t); break;
+      case ControlCommand::Verb::reorient:
+        if (c.id < 0 || c.id >= fan.blade_count()) return refuse("no blade " + std::to_string(c.id));
+        if (!fan.reorient(c.id, t)) return refuse("cannot re-orient to blade " + std::to_string(c.id));
+        break;
+      case ControlCommand::Verb::state: return {{"ok", true}, {"state", to_json(table.snapshot())}};
+      case ControlCommand::Verb::screenshot: {
+        std::string why;
+        if (!display_.screenshot(tables_, c.path, &why)) return refuse(c.path + ": " + why);
+        return {{"ok", true}, {"path", c.path}};
+      }
+      case ControlCommand::Verb::reload:
+        if (std::string error = tables_.reload(); !error.empty()) return refuse(error);
+        break;
+      case ControlCommand::Verb::subscribe: break;  // the server streams gestures
+    }
+    return {{"ok", true}};
+  }
+
+ private:
+  static nlohmann::json refuse(const std::string& why) { return {{"ok", false}, {"error", why}}; }
+
+  Tables& tables_;
+  Display& display_;
+};
+
+}  // namespace
+
+Control::Control() : signals_({SIGHUP, SIGTERM, SIGINT}) {}
+
+Control::~Control() = default;
+
+bool Control::listen(const std::string& path, Tables& tables, Display& display, std::ostream& log) {
+  try {
+    server_ = std::make_unique<ControlServer>(path);
+  } catch (const std::exception& e) {
+    log << "fandeck: control socket: " << e.what() << '\n';
+    return false;
+  }
+  commands_ = std::make_unique<Commands>(tables, display);
+  tables_ = &tables;
+  display_ = &display;
+  return true;
+}
+
+void Control::watch(Schedule& schedule) {
+  signal_slot_ = schedule.watch(signals_.fd());
+  schedule.watch_all(server_->poll_fds());
+  if (const int ms = server_->next_timeout_ms(schedule.now() / 1000); ms >= 0)
+    schedule.wake_by(schedule.now() + ms * 1000LL);
+  if (const std::int64_t w = notify_.watchdog_due_in_us(schedule.now()); w >= 0)
+    schedule.wake_by(schedule.now() + w);
+}
+
+bool Control::dispatch(const Schedule& schedule) {
+  now_us_ = schedule.now();
+  bool running = true;
+  if (schedule.ready(signal_slot_)) {
+    if (signals_.take(SIGTERM) || signals_.take(SIGINT)) running = false;
+    if (signals_.take(SIGHUP)) {
+      notify_.reloading();
+      tables_->reload();
+      display_->invalidate();
+      notify_.ready();
+    }
+  }
+  server_->handle_ready(schedule.fds(), now_us_ / 1000, *commands_);
+  notify_.watchdog(now_us_);
+  return running;
+}
+
+void Control::publish(const Gesture& g, int width, int height) {
+  if (server_ && server_->subscriber_count()) server_->publish(to_json(g, {width, height}).dump(), monotonic_us() / 1000);
+}
+
+}  // namespace fandeck

@@ -1,0 +1,55 @@
+// Control: the run loop's part that answers the operator: the control
+// socket's commands, SIGHUP (reload) and SIGTERM/SIGINT (stop), and
+// systemd's notify protocol (ready, reloading, watchdog).
+//
+// Create it before the display: SDL installs its own SIGINT/SIGTERM
+// handlers only where none is set. The socket opens once the display is up
+// (listen()), since its commands act on the tables and the screen.
+#pragma once
+
+#include <cstdint>
+#include <iosfwd>
+#include <memory>
+#include <string>
+
+#include "daemon/control.h"
+#include "daemon/control_signals.h"
+#include "daemon/notify.h"
+
+namespace fandeck {
+
+struct Gesture;
+class Display;
+class Schedule;
+class Tables;
+
+class Control {
+ public:
+  Control();
+  ~Control();
+
+  // Opens the control socket for commands on `tables` and `display`; false
+  // (logged) when it cannot be bound.
+  bool listen(const std::string& path, Tables& tables, Display& display, std::ostream& log);
+  const std::string& path() const { return server_->path(); }
+  ServiceNotifier& notify() { return notify_; }
+
+  // The signal pipe, the socket and its clients' timeouts, the watchdog.
+  void watch(Schedule& schedule);
+  // Signals, commands, the watchdog ping. False once asked to stop.
+  bool dispatch(const Schedule& schedule);
+  // Streams a gesture to the `subscribe` clients.
+  void publish(const Gesture& gesture, int width, int height);
+
+ private:
+  SignalPipe signals_;
+  ServiceNotifier notify_;
+  std::unique_ptr<ControlServer> server_;
+  std::unique_ptr<ControlHandler> commands_;
+  Tables* tables_ = nullptr;
+  Display* display_ = nullptr;
+  int signal_slot_ = -1;
+  std::int64_t now_us_ = 0;
+};
+
+}  // namespace fandeck

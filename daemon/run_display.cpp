@@ -1,0 +1,143 @@
+#include "daemon/run_display.h"
+
+#include <SDL.h>
+
+#include <algorithm>
+#include <ostream>
+
+#include "daemon/run_schedule.h"
+#include "daemon/run_tables.h"
+
+namespace fandeck {
+
+namespace {
+
+constexpr std::int64_t pump_us = 250'000;       // idle wake-ups to keep the window responsive
+constexpr std::int64_t frame_us = 1'000'000 / 60;  // pacing where no vsync does it (offscreen)
+constexpr std::int32_t mouse_finger = 1 << 30;     // the development mouse's contact id
+
+}  // namespace
+
+std::unique_ptr<Display> Display::open(const DisplaySettings& d, bool window, std::ostream& log) {
+  // One touch source: ours. SDL must not turn touches into mouse events (or
+  // the reverse); the signal pipe already handles SIGINT and SIGTERM.
+  SDL_SetHint(SDL_HINT_TOUCH_MOUSE_EVENTS, "0");
+  SDL_SetHint(SDL_HINT_MOUSE_TOUCH_EVENTS, "0");
+  SDL_SetHint(SDL_HINT_NO_SIGNAL_HANDLERS, "1");
+  if (!d.driver.empty() && !SDL_getenv("SDL_VIDEODRIVER")) SDL_setenv("SDL_VIDEODRIVER", d.driver.c_str(), 1);
+  RendererOptions ropt;
+  ropt.target = d.fullscreen && !window ? Target::fullscreen : Target::window;
+  ropt.width = d.width;
+  ropt.height = d.height;
+  ropt.vsync = d.vsync;
+  std::string why;
+  auto renderer = Renderer::create(ropt, &why);
+  if (!renderer) {
+    log << "fandeck: cannot open the display: " << why << '\n';
+    return nullptr;
+  }
+  return std::unique_ptr<Display>(new Display(std::move(renderer), d.debug_overlay));
+}
+
+Display::Display(std::unique_ptr<Renderer> renderer, bool overlay)
+    : renderer_(std::move(renderer)), overlay_on_(overlay) {}
+
+void Display::touched(std::int64_t t_us) {
+  last_input_us_ = t_us;
+  dirty_ = true;
+}
+
+void Display::watch(Schedule& schedule, const Tables& tables) const {
+  const bool busy = dirty_ || !tables.at_rest();
+  schedule.wake_by(busy ? last_draw_us_ + frame_us : schedule.now() + pump_us);
+}
+
+bool Display::pump(Tables& tables) {
+  SDL_Event ev;
+  bool running = true;
+  while (SDL_PollEvent(&ev)) {
+    switch (ev.type) {
+      case SDL_QUIT: running = false; break;
+      case SDL_WINDOWEVENT:
+        if (ev.window.event == SDL_WINDOWEVENT_SIZE_CHANGED && renderer_->update_output_size())
+          tables.resize(renderer_->width(), renderer_->height());
+        dirty_ = true;
+        break;
+      case SDL_KEYDOWN:
+        if (!key(ev.key.keysym.sym, tables)) running = false;
+        break;
+      case SDL_MOUSEBUTTONDOWN:
+      case SDL_MOUSEBUTTONUP:
+      case SDL_MOUSEMOTION: mouse(ev, tables); break;
+      default: break;  // SDL_FINGER*: the real touch input comes from Sources
+    }
+  }
+  return running;
+}
+
+bool Display::key(int sym, Tables& tables) {
+  Table& table = tables.table();
+  Fan& fan = table.fan();
+  switch (sym) {
+    case SDLK_l: fan.set_lock(!fan.locked(), table.fan_now_us()); break;
+    case SDLK_g: fan.set_grid(!fan.grid(), table.fan_now_us()); break;
+    case SDLK_r:
+      if (const int n = fan.blade_count()) fan.reorient(reorient_next_++ % n, table.fan_now_us());
+      break;
+    case SDLK_o: overlay_on_ = !overlay_on_; break;
+    case SDLK_ESCAPE:
+      if (renderer_->target() == Target::window) return false;
+      break;
+    default: break;
+  }
+  table.poke();
+  dirty_ = true;
+  return true;
+}
+
+void Display::mouse(const SDL_Event& ev, Tables& tables) {
+  // Development only: the mouse is one finger in a window. Events SDL
+  // synthesised from touches (which=SDL_TOUCH_MOUSEID) never count.
+  if (renderer_->target() != Target::window || ev.button.which == SDL_TOUCH_MOUSEID) return;
+  if (ev.type == SDL_MOUSEMOTION && !mouse_down_) return;
+  const bool up = ev.type == SDL_MOUSEBUTTONUP;
+  const int mx = ev.type == SDL_MOUSEMOTION ? ev.motion.x : ev.button.x;
+  const int my = ev.type == SDL_MOUSEMOTION ? ev.motion.y : ev.button.y;
+  Contact c;
+  c.id = mouse_finger;
+  c.state = ev.type == SDL_MOUSEBUTTONDOWN ? ContactState::down : up ? ContactState::up : ContactState::move;
+  c.nx = std::clamp(mx * renderer_->pixel_density() / renderer_->width(), 0.0f, 1.0f);
+  c.ny = std::clamp(my * renderer_->pixel_density() / renderer_->height(), 0.0f, 1.0f);
+  c.x_mm = c.nx * 520;  // a mouse has no size: pretend a 24" screen
+  c.y_mm = c.ny * 290;
+  mouse_down_ = !up;
+  tables.feed(TouchFrame{monotonic_us(), {c}});
+  dirty_ = true;
+}
+
+void Display::frame(Tables& tables) {
+  if (!dirty_ && tables.at_rest()) return;
+  tables.advance_to(monotonic_us());
+  draw(tables);
+  renderer_->present();  // waits for vsync on a real display
+  last_draw_us_ = monotonic_us();
+  dirty_ = false;
+}
+
+void Display::draw(Tables& tables) {
+  const Table& table = tables.table();
+  if (!overlay_on_) return renderer_->draw(table.snapshot());
+  Overlay ov = table.overlay();
+  const std::int64_t t = monotonic_us();
+  if (last_draw_us_ > 0 && t > last_draw_us_) fps_ = 0.9 * fps_ + 0.1 * (1e6 / static_cast<double>(t - last_draw_us_));
+  ov.fps = fps_;
+  ov.latency_ms = last_input_us_ > 0 ? static_cast<double>(t - last_input_us_) / 1000.0 : -1;
+  renderer_->draw(table.snapshot(), &ov);
+}
+
+bool Display::screenshot(Tables& tables, const std::string& path, std::string* why) {
+  renderer_->draw(tables.table().snapshot());
+  return renderer_->save_png(path, why);
+}
+
+}  // namespace fandeck
