@@ -28,6 +28,7 @@ add_library(fandeck_daemon STATIC
   commands_kiosk.cpp
   binding.cpp
   table.cpp
+  rotation.cpp
   settings.cpp
   snapshot_json.cpp
   replay.cpp

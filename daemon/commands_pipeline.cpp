@@ -44,6 +44,11 @@ bool load(const std::string& path, Config& into, std::ostream& err) {
   return true;
 }
 
+void add_rotation_option(CLI::App* app, int& degrees) {
+  app->add_option("--rotation", degrees, "degrees clockwise the picture is turned on the panel (overrides [display] rotation)")
+      ->check(CLI::IsMember({0, 90, 180, 270}));
+}
+
 }  // namespace
 
 void add_pipeline_commands(CLI::App& app, int* result) {
@@ -69,8 +74,11 @@ void add_pipeline_commands(CLI::App& app, int* result) {
   p->add_option("--screenshot", rp.screenshot, "save the last frame as PNG");
   p->add_option("--frames-dir", rp.frames_dir, "save every frame as PNG into DIR");
   p->add_option("--dump-state", rp.dump_state, "write the fan's final state as JSON");
+  static int rp_rotation = -1;
+  add_rotation_option(p, rp_rotation);
   p->callback([result] {
     if (!load(rp_config, rp.config, std::cerr)) { *result = exit_bad_input; return; }
+    if (rp_rotation >= 0) rp.config.display.rotation = rp_rotation;
     if (!rp_size.empty()) {
       double w = 0, h = 0;
       if (!parse_size(rp_size, w, h)) {
@@ -89,10 +97,13 @@ void add_pipeline_commands(CLI::App& app, int* result) {
   auto* d = app.add_subcommand("demo", "Live with a touchscreen and a display; otherwise replay the bundled tour to PNGs");
   d->add_option("--out", demo_out, "where the headless tour writes its pictures (default ./fandeck-demo)");
   d->add_flag("--headless", demo_headless, "always the recorded tour, offscreen");
+  static int demo_rotation = -1;
+  add_rotation_option(d, demo_rotation);
   d->callback([result] {
     if (!demo_headless && display_available() && touchscreen_available()) {
       RunOptions live;
       live.window = true;
+      live.rotation = demo_rotation;
       live.control_path = "/tmp/fandeck-demo-control";
       *result = run(live, std::cerr);
       return;
@@ -105,6 +116,7 @@ void add_pipeline_commands(CLI::App& app, int* result) {
       return;
     }
     tour.headless = tour.fast = tour.until_rest = true;
+    if (demo_rotation >= 0) tour.config.display.rotation = demo_rotation;
     // The tour was recorded for 1920x1080 (the default); PNG encoding
     // dominates, so 5 frames a second keeps it to about half a minute.
     tour.fps = 5;

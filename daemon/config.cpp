@@ -285,6 +285,9 @@ void read_display(Section& root, DisplaySettings& d) {
   }
   s.boolean("vsync", d.vsync);
   s.boolean("debug_overlay", d.debug_overlay);
+  s.integer("rotation", d.rotation, 0, 270);
+  if (d.rotation % 90 != 0)
+    throw Fault{s.line("rotation"), "display.rotation: expected 0, 90, 180 or 270, got " + std::to_string(d.rotation)};
   s.finish();
 }
 

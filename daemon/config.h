@@ -71,6 +71,9 @@ struct DisplaySettings {
   std::string driver;       // SDL video driver; empty lets SDL choose
   bool vsync = true;
   bool debug_overlay = false;
+  // Degrees clockwise the picture is turned on the panel (0, 90, 180, 270):
+  // a panel mounted turned shows the fan upright, touches follow.
+  int rotation = 0;
   bool operator==(const DisplaySettings&) const = default;
 };
 

@@ -10,6 +10,7 @@
 #include <thread>
 
 #include "daemon/commands.h"
+#include "daemon/rotation.h"
 #include "daemon/settings.h"
 #include "daemon/snapshot_json.h"
 #include "daemon/table.h"
@@ -56,6 +57,7 @@ int replay(const ReplayOptions& o, std::ostream& out, std::ostream& err) {
       err << "fandeck replay: cannot open the display: " << why << " (use --headless)\n";
       return exit_failure;
     }
+    renderer->style() = on_output(renderer->style(), table.options().rotation);
   }
   if (!o.frames_dir.empty()) {
     std::error_code ec;
@@ -79,8 +81,10 @@ int replay(const ReplayOptions& o, std::ostream& out, std::ostream& err) {
     table.advance_to(target);
     const bool done = target >= t_end && (!o.until_rest || table.at_rest() || target - t_end > 60'000'000);
     if (renderer && (!o.frames_dir.empty() || !o.headless || done)) {
-      Overlay ov = table.overlay();
-      renderer->draw(table.snapshot(), o.config.display.debug_overlay ? &ov : nullptr);
+      // The fan lives on the upright screen; the output shows it turned.
+      const Rotation r = table.options().rotation;
+      Overlay ov = on_output(table.overlay(), r, o.width, o.height);
+      renderer->draw(on_output(table.snapshot(), r, o.width, o.height), o.config.display.debug_overlay ? &ov : nullptr);
       if (!o.frames_dir.empty()) {
         char name[32];
         std::snprintf(name, sizeof name, "/frame-%05zu.png", frame_no);

@@ -16,7 +16,7 @@ struct ReplayOptions {
   InputArgs input;
   Config config = default_config();
   bool headless = false;     // offscreen renderer; no window
-  int width = 1920, height = 1080;
+  int width = 1920, height = 1080;  // the output's pixels (the fan's screen is turned by config.display.rotation)
   double speed = 1.0;        // wall-clock pacing; ignored with fast
   bool fast = false;         // as fast as the machine goes
   bool until_rest = false;   // go on after the last event until the fan rests

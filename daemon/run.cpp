@@ -61,7 +61,7 @@ int run(const RunOptions& o, std::ostream& log) {
 
   auto display = Display::open(config.current().display, o.window, log);
   if (!display) return exit_failure;
-  Tables tables(config, display->width(), display->height(), log);
+  Tables tables(config, display->width(), display->height(), o.rotation, log);
   const std::string socket = o.control_path.empty() ? config.current().control.socket : o.control_path;
   if (!control.listen(socket, tables, *display, log)) return exit_failure;
   tables.on_gesture([&](const Gesture& g) { control.publish(g, tables.width(), tables.height()); });

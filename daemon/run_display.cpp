@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <ostream>
 
+#include "daemon/rotation.h"
 #include "daemon/run_schedule.h"
 #include "daemon/run_tables.h"
 
@@ -40,7 +41,7 @@ std::unique_ptr<Display> Display::open(const DisplaySettings& d, bool window, st
 }
 
 Display::Display(std::unique_ptr<Renderer> renderer, bool overlay)
-    : renderer_(std::move(renderer)), overlay_on_(overlay) {}
+    : renderer_(std::move(renderer)), upright_(renderer_->style()), overlay_on_(overlay) {}
 
 void Display::touched(std::int64_t t_us) {
   last_input_us_ = t_us;
@@ -126,17 +127,23 @@ void Display::frame(Tables& tables) {
 
 void Display::draw(Tables& tables) {
   const Table& table = tables.table();
-  if (!overlay_on_) return renderer_->draw(table.snapshot());
-  Overlay ov = table.overlay();
+  const Rotation r = table.options().rotation;
+  const int w = renderer_->width(), h = renderer_->height();
+  const FanSnapshot fan = on_output(table.snapshot(), r, w, h);
+  renderer_->style() = on_output(upright_, r);
+  if (!overlay_on_) return renderer_->draw(fan);
+  Overlay ov = on_output(table.overlay(), r, w, h);
   const std::int64_t t = monotonic_us();
   if (last_draw_us_ > 0 && t > last_draw_us_) fps_ = 0.9 * fps_ + 0.1 * (1e6 / static_cast<double>(t - last_draw_us_));
   ov.fps = fps_;
   ov.latency_ms = last_input_us_ > 0 ? static_cast<double>(t - last_input_us_) / 1000.0 : -1;
-  renderer_->draw(table.snapshot(), &ov);
+  renderer_->draw(fan, &ov);
 }
 
 bool Display::screenshot(Tables& tables, const std::string& path, std::string* why) {
-  renderer_->draw(tables.table().snapshot());
+  const Table& table = tables.table();
+  renderer_->style() = on_output(upright_, table.options().rotation);
+  renderer_->draw(on_output(table.snapshot(), table.options().rotation, renderer_->width(), renderer_->height()));
   return renderer_->save_png(path, why);
 }
 

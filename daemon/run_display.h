@@ -52,6 +52,7 @@ class Display {
   void draw(Tables& tables);
 
   std::unique_ptr<Renderer> renderer_;
+  Style upright_;  // the look for an upright screen; turned per table rotation
   bool overlay_on_;
   bool dirty_ = true;
   bool mouse_down_ = false;

@@ -7,9 +7,15 @@
 
 namespace fandeck {
 
-Tables::Tables(LiveConfig& config, int width, int height, std::ostream& log)
-    : config_(config), log_(log), width_(width), height_(height),
-      table_(std::make_unique<Table>(table_options(config.current(), width, height))) {}
+Tables::Tables(LiveConfig& config, int width, int height, int rotation, std::ostream& log)
+    : config_(config), log_(log), width_(width), height_(height), rotation_(rotation),
+      table_(std::make_unique<Table>(options(config.current()))) {}
+
+TableOptions Tables::options(const Config& config) const {
+  Config c = config;
+  if (rotation_ >= 0) c.display.rotation = rotation_;
+  return table_options(c, width_, height_);
+}
 
 void Tables::watch(Schedule& schedule) const {
   if (auto d = table_->next_deadline()) schedule.wake_by(*d);
@@ -18,7 +24,8 @@ void Tables::watch(Schedule& schedule) const {
 void Tables::resize(int width, int height) {
   width_ = width;
   height_ = height;
-  table_->resize(width, height);
+  const Rotation r = table_->options().rotation;
+  table_->resize(r.logical_width(width, height), r.logical_height(width, height));
 }
 
 std::string Tables::reload() {
@@ -32,6 +39,6 @@ std::string Tables::reload() {
   return {};
 }
 
-void Tables::apply(const Config& config) { table_->reconfigure(table_options(config, width_, height_)); }
+void Tables::apply(const Config& config) { table_->reconfigure(options(config)); }
 
 }  // namespace fandeck

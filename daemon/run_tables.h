@@ -20,13 +20,15 @@ class Schedule;
 
 class Tables {
  public:
-  Tables(LiveConfig& config, int width, int height, std::ostream& log);
+  // `rotation` >= 0 overrides the configuration's (`fandeck demo --rotation`).
+  Tables(LiveConfig& config, int width, int height, int rotation, std::ostream& log);
 
   Table& table() { return *table_; }
   const Table& table() const { return *table_; }
   const LiveConfig& config() const { return config_; }
-  int width() const { return width_; }
-  int height() const { return height_; }
+  // The upright screen the fans live on (gesture positions are on it).
+  int width() const { return table_->options().width; }
+  int height() const { return table_->options().height; }
 
   // Brings every table to `now_us` before anything acts on it, so a command
   // or a key after an idle spell happens now (at rest this costs nothing).
@@ -35,6 +37,7 @@ class Tables {
   bool at_rest() const { return table_->at_rest(); }
   // The recognisers' timeouts (long press, double tap) as wake-ups.
   void watch(Schedule& schedule) const;
+  // The output's new size (pixels before rotation).
   void resize(int width, int height);
 
   // Re-reads the configuration file; a good one is applied, a bad one is
@@ -50,7 +53,10 @@ class Tables {
 
   LiveConfig& config_;
   std::ostream& log_;
-  int width_, height_;
+  TableOptions options(const Config& config) const;
+
+  int width_, height_;  // the output's pixels
+  int rotation_;
   std::unique_ptr<Table> table_;
 };
 

@@ -2,8 +2,12 @@
 
 namespace fandeck {
 
-TableOptions table_options(const Config& c, int width, int height) {
+TableOptions table_options(const Config& c, int output_width, int output_height) {
   TableOptions t;
+  t.rotation = Rotation{c.display.rotation};
+  // The fan is laid out on the upright screen.
+  const int width = t.rotation.logical_width(output_width, output_height);
+  const int height = t.rotation.logical_height(output_width, output_height);
   t.width = width;
   t.height = height;
   t.calibration = c.touch.calibration;

@@ -6,6 +6,7 @@
 
 namespace fandeck {
 
-TableOptions table_options(const Config& config, int width, int height);
+// For an output of that many pixels (the display's, before rotation).
+TableOptions table_options(const Config& config, int output_width, int output_height);
 
 }  // namespace fandeck

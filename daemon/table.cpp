@@ -10,6 +10,7 @@ void Table::reconfigure(const TableOptions& options) {
 }
 
 void Table::build() {
+  mapping_ = compose(options_.rotation.to_logical(), options_.calibration);
   fan_ = std::make_unique<Fan>(options_.catalogue, options_.fan);
   fan_->resize(static_cast<float>(options_.width), static_cast<float>(options_.height), 0);
   // A new fan settles into its layout before anyone sees it (at most 3 s
@@ -25,7 +26,7 @@ void Table::build() {
 }
 
 glm::vec2 Table::to_screen(double nx, double ny) const {
-  const auto& m = options_.calibration;
+  const auto& m = mapping_;
   const double x = m[0] * nx + m[1] * ny + m[2], y = m[3] * nx + m[4] * ny + m[5];
   return {static_cast<float>(x * options_.width), static_cast<float>(y * options_.height)};
 }
@@ -34,9 +35,9 @@ void Table::handle(std::vector<Gesture>& gestures) {
   const glm::vec2 screen{static_cast<float>(options_.width), static_cast<float>(options_.height)};
   for (Gesture& g : gestures) {
     // The recogniser works in the panel's normalised space; the fan in
-    // screen pixels: map both positions through the calibration.
+    // screen pixels: map both positions through the calibration and rotation.
     glm::vec2 p = to_screen(g.nx, g.ny), p0 = to_screen(g.nx0, g.ny0);
-    const auto& m = options_.calibration;
+    const auto& m = mapping_;
     const double vx = m[0] * g.vnx_s + m[1] * g.vny_s, vy = m[3] * g.vnx_s + m[4] * g.vny_s;
     g.nx = p.x / screen.x;
     g.ny = p.y / screen.y;

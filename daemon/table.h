@@ -13,6 +13,7 @@
 #include <optional>
 
 #include "daemon/binding.h"
+#include "daemon/rotation.h"
 #include "gestures/recognizer.h"
 #include "physics/fan.h"
 #include "renderer/overlay.h"
@@ -20,10 +21,13 @@
 namespace fandeck {
 
 struct TableOptions {
-  int width = 1920, height = 1080;  // screen pixels
+  int width = 1920, height = 1080;  // the logical (upright) screen, pixels
   // libinput's layout [a b c; d e f] on normalised coordinates:
   // x' = a x + b y + c, y' = d x + e y + f. Identity: full-screen mapping.
   std::array<double, 6> calibration{1, 0, 0, 0, 1, 0};
+  // How the picture is turned on the panel: touches, after the panel's
+  // calibration, are turned onto the logical screen with it.
+  Rotation rotation;
   RecognizerConfig gestures;
   FanParams fan;
   Catalogue catalogue = demo_catalogue();
@@ -53,7 +57,9 @@ class Table {
   // stepping a while, since the fan only reports motion once it has moved.
   void poke() { busy_until_us_ = now_us_ + 100'000; }
 
+  // The logical screen's new size.
   void resize(int width, int height);
+  const TableOptions& options() const { return options_; }
   // A reloaded configuration: the fan starts afresh with it (touches in
   // progress end; a reload is an operator's action, not a user's).
   void reconfigure(const TableOptions& options);
@@ -70,6 +76,7 @@ class Table {
   void handle(std::vector<Gesture>& gestures);
 
   TableOptions options_;
+  std::array<double, 6> mapping_;  // panel-normalised -> logical-normalised: calibration, then rotation
   std::unique_ptr<Fan> fan_;
   std::unique_ptr<Binding> binding_;
   std::unique_ptr<Recognizer> recognizer_;

@@ -96,8 +96,8 @@ void paint_body(Canvas& canvas, const BladeShape& s, Colour fill, const Style& s
 }
 
 // The label along the blade's axis, ending near the tip, centred across the
-// blade, turned half a turn when the blade points left so it never reads
-// upside down, shortened with an ellipsis where the taper gets too narrow.
+// blade, turned half a turn when the blade points left (for the viewer:
+// Style::reading_right) so it never reads upside down, shortened with an ellipsis where the taper gets too narrow.
 void paint_label(Canvas& canvas, TextCache& text, const Style& style, const BladeShape& s,
                  const std::string& label, Colour fill, bool title) {
   const Colour colour = title ? title_colour(style, fill) : label_colour(style, fill);
@@ -126,7 +126,8 @@ void paint_label(Canvas& canvas, TextCache& text, const Style& style, const Blad
 
   const float u_centre = title ? (u_min + u_end) / 2 : u_end - m->w / 2.0f;
   const glm::vec2 centre = s.pivot() + s.axis() * u_centre;
-  const bool flipped = s.axis().x < -1e-4f;
+  const glm::vec2 a = s.axis();
+  const bool flipped = a.x * style.reading_right.x + a.y * style.reading_right.y < -1e-4f;
   const glm::vec2 dir = flipped ? -s.axis() : s.axis();
   const glm::vec2 down{-dir.y, dir.x};
   // Centre the capitals' middle (about 0.36 em above the baseline) on the axis.

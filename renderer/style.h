@@ -26,6 +26,9 @@ struct Style {
   float shadow_alpha = 0.34f;       // soft drop shadow cast on what lies below
   float shadow_blur_px = 7.0f;
   glm::vec2 shadow_offset{2.0f, 3.5f};
+  // The viewer's left-to-right on the canvas: labels turn half a turn when
+  // their blade points against it. A panel mounted turned turns it.
+  glm::vec2 reading_right{1.0f, 0.0f};
 
   // The cover: its own colour darkened by this factor, trimmed at the edge and
   // by an inset line in the rim colour, with a bold title.
