@@ -29,6 +29,7 @@ add_library(fandeck_daemon STATIC
   binding.cpp
   table.cpp
   rotation.cpp
+  attract.cpp
   settings.cpp
   snapshot_json.cpp
   replay.cpp
@@ -61,6 +62,7 @@ install(TARGETS fandeck RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 pkg_check_modules(TOMLPLUSPLUS REQUIRED IMPORTED_TARGET tomlplusplus)
 target_sources(fandeck_daemon PRIVATE
   config.cpp
+  config_kiosk.cpp
   control.cpp
   control_command.cpp
   control_signals.cpp

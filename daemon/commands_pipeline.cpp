@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <iostream>
 
+#include "daemon/attract.h"
 #include "daemon/commands.h"
 #include "daemon/libinput_seat.h"
 #include "daemon/replay.h"
@@ -13,14 +14,6 @@
 namespace fandeck {
 
 namespace {
-
-// The bundled tour: next to the sources in a build tree, under
-// <datadir>/fandeck once installed.
-std::string tour_path() {
-  for (std::string p : {std::string(FANDECK_SOURCE_DATA) + "/tour.yml", std::string(FANDECK_INSTALLED_DATA) + "/tour.yml"})
-    if (std::filesystem::exists(p)) return p;
-  return {};
-}
 
 bool display_available() {
   if (const char* d = std::getenv("SDL_VIDEODRIVER")) return std::string(d) != "offscreen" && std::string(d) != "dummy";
@@ -109,7 +102,7 @@ void add_pipeline_commands(CLI::App& app, int* result) {
       return;
     }
     ReplayOptions tour;
-    tour.input.path = tour_path();
+    tour.input.path = bundled_tour();
     if (tour.input.path.empty()) {
       std::cerr << "fandeck demo: the bundled tour recording is missing\n";
       *result = exit_failure;

@@ -95,6 +95,15 @@ struct ControlSettings {
   bool operator==(const ControlSettings&) const = default;
 };
 
+// The kiosk's unattended behaviour and fleet reporting.
+struct KioskSettings {
+  double attract_after_s = 0;      // no touch for this long: the attract loop plays (0: never)
+  std::string attract_recording;   // the loop; empty: the bundled tour
+  double blank_after_s = 0;        // no touch for this long: the screen goes black (0: never)
+  std::string metrics_file;        // Prometheus textfile, rewritten every 15 s; empty: none
+  bool operator==(const KioskSettings&) const = default;
+};
+
 struct Config {
   Catalogue catalogue;
   FanSettings fan;
@@ -102,6 +111,7 @@ struct Config {
   DisplaySettings display;
   TouchSettings touch;
   ControlSettings control;
+  KioskSettings kiosk;
   bool operator==(const Config&) const = default;
 };
 

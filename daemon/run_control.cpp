@@ -38,7 +38,8 @@ class Commands : public ControlHandler {
         if (c.id < 0 || c.id >= fan.blade_count()) return refuse("no blade " + std::to_string(c.id));
         if (!fan.reorient(c.id, t)) return refuse("cannot re-orient to blade " + std::to_string(c.id));
         break;
-      case ControlCommand::Verb::state: return {{"ok", true}, {"state", to_json(table.snapshot())}};
+      case ControlCommand::Verb::state:
+        return {{"ok", true}, {"mode", to_string(tables_.mode())}, {"state", to_json(table.snapshot())}};
       case ControlCommand::Verb::screenshot: {
         std::string why;
         if (!display_.screenshot(tables_, c.path, &why)) return refuse(c.path + ": " + why);

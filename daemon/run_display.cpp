@@ -49,7 +49,7 @@ void Display::touched(std::int64_t t_us) {
 }
 
 void Display::watch(Schedule& schedule, const Tables& tables) const {
-  const bool busy = dirty_ || !tables.at_rest();
+  const bool busy = tables.mode() != Mode::blank && (dirty_ || !tables.at_rest());
   schedule.wake_by(busy ? last_draw_us_ + frame_us : schedule.now() + pump_us);
 }
 
@@ -117,6 +117,12 @@ void Display::mouse(const SDL_Event& ev, Tables& tables) {
 }
 
 void Display::frame(Tables& tables) {
+  if (tables.mode() == Mode::blank) {
+    if (!black_) draw_black();  // once; then no drawing and no presenting at all
+    return;
+  }
+  if (black_) dirty_ = true;  // woken
+  black_ = false;
   if (!dirty_ && tables.at_rest()) return;
   tables.advance_to(monotonic_us());
   draw(tables);
@@ -138,6 +144,24 @@ void Display::draw(Tables& tables) {
   ov.fps = fps_;
   ov.latency_ms = last_input_us_ > 0 ? static_cast<double>(t - last_input_us_) / 1000.0 : -1;
   renderer_->draw(fan, &ov);
+}
+
+void Display::draw_black() {
+  // Nothing but a black backdrop: no blade, and the cover far off the canvas.
+  Style black = upright_;
+  black.background_top = black.background_bottom = Colour{0, 0, 0};
+  black.vignette = 0;
+  black.shadow_alpha = 0;
+  renderer_->style() = black;
+  FanSnapshot nothing;
+  nothing.cover.attached = false;
+  nothing.cover.pivot = {-1e5f, -1e5f};
+  nothing.cover.tip = {-1e5f + 1, -1e5f};
+  nothing.cover.width_px = 1;
+  renderer_->draw(nothing);
+  renderer_->present();
+  black_ = true;
+  dirty_ = false;
 }
 
 bool Display::screenshot(Tables& tables, const std::string& path, std::string* why) {

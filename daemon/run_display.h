@@ -50,11 +50,13 @@ class Display {
   bool key(int sym, Tables& tables);  // false: quit
   void mouse(const SDL_Event& ev, Tables& tables);
   void draw(Tables& tables);
+  void draw_black();
 
   std::unique_ptr<Renderer> renderer_;
   Style upright_;  // the look for an upright screen; turned per table rotation
   bool overlay_on_;
   bool dirty_ = true;
+  bool black_ = false;  // a blanked screen shows its black frame: draw nothing
   bool mouse_down_ = false;
   int reorient_next_ = 0;  // the `r` key steps through the blades
   std::int64_t last_draw_us_ = 0, last_input_us_ = 0;

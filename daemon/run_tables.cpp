@@ -2,6 +2,8 @@
 
 #include <ostream>
 
+#include "daemon/mt_decoder.h"
+#include "daemon/recording.h"
 #include "daemon/run_schedule.h"
 #include "daemon/settings.h"
 
@@ -9,7 +11,34 @@ namespace fandeck {
 
 Tables::Tables(LiveConfig& config, int width, int height, int rotation, std::ostream& log)
     : config_(config), log_(log), width_(width), height_(height), rotation_(rotation),
-      table_(std::make_unique<Table>(options(config.current()))) {}
+      table_(std::make_unique<Table>(options(config.current()))), attract_(attract(config.current().kiosk)) {}
+
+std::unique_ptr<Attract> Tables::attract(const KioskSettings& k) const {
+  std::vector<TouchFrame> loop;
+  if (k.attract_after_s > 0) {
+    const std::string path = k.attract_recording.empty() ? bundled_tour() : k.attract_recording;
+    try {
+      if (path.empty()) throw InputError("the bundled tour", "not installed");
+      Recording rec = read_recording(path);
+      loop = decode_all(rec.device, rec.events);
+      if (rec.damage) log_ << *rec.damage << " (the attract loop plays what came before)\n";
+    } catch (const InputError& e) {
+      log_ << e.what() << " (no attract loop)\n";
+    }
+  }
+  return std::make_unique<Attract>(AttractSettings{k.attract_after_s, k.blank_after_s}, std::move(loop), monotonic_us());
+}
+
+void Tables::advance_to(std::int64_t now_us) {
+  attract_->advance(now_us, *table_);
+  table_->advance_to(now_us);
+}
+
+void Tables::feed(const TouchFrame& frame) {
+  TouchFrame kept = attract_->touch(frame, *table_);
+  if (kept.contacts.empty() && !frame.contacts.empty()) return;  // it only woke the table
+  table_->feed(kept);
+}
 
 TableOptions Tables::options(const Config& config) const {
   Config c = config;
@@ -19,6 +48,7 @@ TableOptions Tables::options(const Config& config) const {
 
 void Tables::watch(Schedule& schedule) const {
   if (auto d = table_->next_deadline()) schedule.wake_by(*d);
+  if (auto d = attract_->next_deadline()) schedule.wake_by(*d);
 }
 
 void Tables::resize(int width, int height) {
@@ -39,6 +69,9 @@ std::string Tables::reload() {
   return {};
 }
 
-void Tables::apply(const Config& config) { table_->reconfigure(options(config)); }
+void Tables::apply(const Config& config) {
+  table_->reconfigure(options(config));
+  attract_ = attract(config.kiosk);
+}
 
 }  // namespace fandeck

@@ -11,6 +11,7 @@
 #include <memory>
 #include <string>
 
+#include "daemon/attract.h"
 #include "daemon/config.h"
 #include "daemon/table.h"
 
@@ -32,10 +33,14 @@ class Tables {
 
   // Brings every table to `now_us` before anything acts on it, so a command
   // or a key after an idle spell happens now (at rest this costs nothing).
-  void advance_to(std::int64_t now_us) { table_->advance_to(now_us); }
-  void feed(const TouchFrame& frame) { table_->feed(frame); }
+  // The attract loop and blanking run on the same clock.
+  void advance_to(std::int64_t now_us);
+  // A person's touch (a touchscreen, the development mouse).
+  void feed(const TouchFrame& frame);
   bool at_rest() const { return table_->at_rest(); }
-  // The recognisers' timeouts (long press, double tap) as wake-ups.
+  Mode mode() const { return attract_->mode(); }
+  // The recognisers' timeouts (long press, double tap) and the attract
+  // loop's and blanking's times as wake-ups.
   void watch(Schedule& schedule) const;
   // The output's new size (pixels before rotation).
   void resize(int width, int height);
@@ -54,10 +59,12 @@ class Tables {
   LiveConfig& config_;
   std::ostream& log_;
   TableOptions options(const Config& config) const;
+  std::unique_ptr<Attract> attract(const KioskSettings& k) const;
 
   int width_, height_;  // the output's pixels
   int rotation_;
   std::unique_ptr<Table> table_;
+  std::unique_ptr<Attract> attract_;
 };
 
 }  // namespace fandeck

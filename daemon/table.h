@@ -63,6 +63,9 @@ class Table {
   // A reloaded configuration: the fan starts afresh with it (touches in
   // progress end; a reload is an operator's action, not a user's).
   void reconfigure(const TableOptions& options);
+  // The fan back in its home layout, every touch forgotten (the attract
+  // loop's start and end).
+  void go_home() { build(); }
   FanSnapshot snapshot() const { return fan_->snapshot(); }
   Fan& fan() { return *fan_; }
   Overlay overlay() const;  // touch points and the last gesture, for the debug layer

@@ -86,6 +86,7 @@ TEST_CASE("fandeck run: commands on the control socket act on the fan") {
   const std::string state = ask(d.sock, "state");
   CHECK_THAT(state, Catch::StartsWith(R"({"ok":true,"state":{"fan":{"blades":)") || Catch::Contains(R"("ok":true)"));
   CHECK_THAT(state, Catch::Contains(R"("label":"Reds")"));
+  CHECK_THAT(state, Catch::Contains(R"("mode":"live")"));
   CHECK(ask(d.sock, "grid on") == R"({"ok":true})");
   std::this_thread::sleep_for(300ms);
   CHECK_THAT(ask(d.sock, "state"), Catch::Contains(R"("grid":true)"));
