@@ -15,6 +15,10 @@ add_library(fandeck_daemon STATIC
   recording.cpp
   evemu.cpp
   libinput_record.cpp
+  libinput_record_device.cpp
+  libinput_record_write.cpp
+  record_stream.cpp
+  yaml_tree.cpp
   protocol_a.cpp
   mt_decoder.cpp
   frame_json.cpp
@@ -55,6 +59,7 @@ install(TARGETS fandeck RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 pkg_check_modules(TOMLPLUSPLUS REQUIRED IMPORTED_TARGET tomlplusplus)
 target_sources(fandeck_daemon PRIVATE
   config.cpp
+  toml_depth.cpp
   control.cpp
   control_command.cpp
   control_signals.cpp

@@ -1,4 +1,5 @@
 #include "daemon/config.h"
+#include "daemon/toml_depth.h"
 
 #include <cerrno>
 #include <cmath>
@@ -370,6 +371,8 @@ ConfigLoad parse_config(std::string_view text, const std::string& source_name) {
   auto located = [&](std::uint32_t line, const std::string& reason) {
     return ConfigLoad{std::nullopt, source_name + ":" + std::to_string(line) + ": " + reason};
   };
+  if (const std::uint32_t line = toml_too_deep_line(text))
+    return located(line, "nested deeper than " + std::to_string(max_toml_depth) + " levels (tables, dotted keys, arrays)");
   try {
     const toml::table doc = toml::parse(text, source_name);
     Config c = default_config();

@@ -18,6 +18,7 @@ namespace {
 
 constexpr std::size_t max_line = 4096;   // far above any real evemu line
 constexpr int max_type = EV_MAX, max_code = KEY_MAX;
+constexpr std::size_t max_prop_bytes = 64;
 
 std::string strip_comment(std::string s) {
   auto comment = s.find('#');
@@ -84,6 +85,9 @@ struct Reader {
         break;
       }
       case 'P':
+        // evemu writes the property bitmask 8 bytes a line; no kernel has
+        // more than INPUT_PROP_CNT bits, nor evemu more than 64 bytes of them.
+        if (props.size() + f.size() > max_prop_bytes) fail(line, "P: property bitmask longer than any device has");
         for (auto& b : f) props.push_back(static_cast<std::uint8_t>(number(line, b, 16, 0, 255, "byte")));
         break;
       case 'B': {
@@ -139,6 +143,8 @@ struct Reader {
       return damaged("bad event type '" + f[1] + "'");
     if (!parse_int(f[2], code, 16) || code < 0 || code > max_code)
       return damaged("bad event code '" + f[2] + "'");
+    if (auto why = event_code_problem(static_cast<int>(type), static_cast<int>(code)); !why.empty())
+      return damaged(why);
     if (!parse_int(f[3], value, 10) || value < INT32_MIN || value > INT32_MAX)
       return damaged("bad event value '" + f[3] + "'");
     long long us = sec * 1'000'000 + usec;
@@ -154,6 +160,7 @@ struct Reader {
 
   void read(const std::string& file, bool events_allowed, bool device_allowed) {
     path = file;
+    ++rec.parse_passes;
     std::ifstream in(file, std::ios::binary);
     if (!in) throw InputError(file, "cannot open file");
     std::string raw;
@@ -207,11 +214,11 @@ struct Reader {
       for (std::size_t i = 0; i < bytes.size(); ++i)
         for (int b = 0; b < 8; ++b) {
           const int code = static_cast<int>(i * 8 + b);
-          if ((bytes[i] & (1u << b)) && (type != EV_ABS || code <= ABS_MAX)) rec.device.codes[type].insert(code);
+          if ((bytes[i] & (1u << b)) && event_code_problem(type, code).empty()) rec.device.codes[type].insert(code);
         }
     for (std::size_t i = 0; i < props.size(); ++i)
       for (int b = 0; b < 8; ++b)
-        if (props[i] & (1u << b)) rec.device.properties.insert(static_cast<int>(i * 8 + b));
+        if ((props[i] & (1u << b)) && i * 8 + b <= INPUT_PROP_MAX) rec.device.properties.insert(static_cast<int>(i * 8 + b));
     // An axis described by an A: line exists even if its B: bit is missing.
     for (auto& [code, a] : rec.device.abs) rec.device.codes[EV_ABS].insert(code);
     // B: bits for an axis without an A: line: the kernel always has absinfo.

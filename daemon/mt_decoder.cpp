@@ -11,6 +11,7 @@ namespace {
 
 constexpr double nominal_diagonal_mm = 609.6;  // 24 inches
 constexpr int max_slots = 256;                 // the kernel's input_mt allows far fewer
+constexpr std::int32_t fresh_ids = 1 << 24;   // ids given where the tracking id is taken
 
 bool is_touch_event(const RawEvent& ev) {
   if (ev.type == EV_ABS)
@@ -228,15 +229,14 @@ void MtDecoder::apply_slotted(const RawEvent& ev) {
 
 std::int32_t MtDecoder::assign_id(std::int32_t wanted) {
   auto taken = [&](std::int32_t id) {
-    for (auto& s : slots_)
-      if (s.active && s.contact_id == id) return true;
-    for (auto& e : ended_)
-      if (e.state.contact_id == id) return true;
-    return false;
+    ++id_probes_;
+    return ids_in_use_.count(id) != 0;
   };
   if (wanted >= 0 && !taken(wanted)) return wanted;
-  while (taken(next_id_)) ++next_id_;
-  return next_id_++;
+  while (taken(next_id_)) next_id_ = next_id_ == INT32_MAX ? fresh_ids : next_id_ + 1;
+  const std::int32_t id = next_id_;
+  next_id_ = next_id_ == INT32_MAX ? fresh_ids : next_id_ + 1;
+  return id;
 }
 
 void MtDecoder::begin(int slot, std::int32_t tracking_id) {
@@ -245,6 +245,7 @@ void MtDecoder::begin(int slot, std::int32_t tracking_id) {
   std::int32_t wanted = tracking_id;
   if (!multitouch_) wanted = single_touch_count_++;
   s.contact_id = assign_id(wanted);
+  ++ids_in_use_[s.contact_id];
   s.tracking_id = tracking_id;
   s.active = true;
   s.began = true;
@@ -280,17 +281,23 @@ std::optional<TouchFrame> MtDecoder::emit(std::int64_t t_us) {
   TouchFrame f;
   f.t_us = t_us;
   bool touched = touch_data_;
+  // Slot order, a slot's ended contacts before its current one; sorting
+  // keeps this linear however many contacts one frame ends.
+  std::stable_sort(ended_.begin(), ended_.end(), [](const Ended& a, const Ended& b) { return a.slot < b.slot; });
+  auto e = ended_.begin();
   for (std::size_t i = 0; i < slots_.size(); ++i) {
-    for (const Ended& e : ended_)
-      if (e.slot == static_cast<int>(i)) {
-        Contact c = contact(e.slot, e.state, ContactState::up);
-        c.cancelled = e.cancelled;
-        f.contacts.push_back(c);
-      }
+    for (; e != ended_.end() && e->slot == static_cast<int>(i); ++e) {
+      Contact c = contact(e->slot, e->state, ContactState::up);
+      c.cancelled = e->cancelled;
+      f.contacts.push_back(c);
+    }
     Slot& s = slots_[i];
     if (s.active) f.contacts.push_back(contact(static_cast<int>(i), s, s.began ? ContactState::down : ContactState::move));
     s.began = false;
   }
+  for (const Ended& gone : ended_)
+    if (auto it = ids_in_use_.find(gone.state.contact_id); it != ids_in_use_.end() && --it->second == 0)
+      ids_in_use_.erase(it);
   ended_.clear();
   touch_data_ = false;
   if (!touched || f.contacts.empty()) return std::nullopt;

@@ -27,6 +27,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <unordered_map>
 #include <vector>
 
 #include "daemon/input_device.h"
@@ -63,6 +64,9 @@ class MtDecoder {
   int slots() const { return static_cast<int>(slots_.size()); }
   std::size_t dropped_frames() const { return dropped_frames_; }
   std::size_t ignored_slot_events() const { return ignored_slot_events_; }
+  // Candidate contact ids examined so far: the work of keeping ids unique,
+  // one or two per contact however many end in one frame.
+  std::size_t id_probes() const { return id_probes_; }
 
  private:
   struct Slot {
@@ -109,6 +113,10 @@ class MtDecoder {
   std::int32_t single_touch_count_ = 0;
   std::size_t dropped_frames_ = 0;
   std::size_t ignored_slot_events_ = 0;
+  std::size_t id_probes_ = 0;
+  // Contact ids held by an active slot or by a contact ended in this frame,
+  // with how many hold each: assign_id asks in O(1).
+  std::unordered_map<std::int32_t, int> ids_in_use_;
 };
 
 // Decodes a whole event stream.

@@ -35,6 +35,8 @@ ProtocolA::ProtocolA(const DeviceInfo& device) : mtdev_(mtdev_new(), delete_mtde
 ProtocolA::~ProtocolA() = default;
 
 void ProtocolA::put(const RawEvent& ev, std::vector<RawEvent>& out) {
+  // libmtdev looks EV_ABS codes up in a table of ABS_CNT entries.
+  if (ev.type == EV_ABS && ev.code > ABS_MAX) return;
   input_event in{};
   in.input_event_sec = static_cast<decltype(in.input_event_sec)>(ev.t_us / 1'000'000);
   in.input_event_usec = static_cast<decltype(in.input_event_usec)>(ev.t_us % 1'000'000);
@@ -50,8 +52,10 @@ void ProtocolA::put(const RawEvent& ev, std::vector<RawEvent>& out) {
                    o.type, o.code, o.value});
   }
   // mtdev sends a slot's tracking id after its position; the kernel, and
-  // tools written against it (libinput's), expect it first.
-  auto begin = out.begin() + static_cast<std::ptrdiff_t>(first);
+  // tools written against it (libinput's), expect it first. Only the MT
+  // events move: a button passed on before them keeps its place.
+  auto is_mt = [](const RawEvent& e) { return e.type == EV_ABS && e.code >= ABS_MT_SLOT && e.code <= ABS_MT_TOOL_Y; };
+  auto begin = std::find_if(out.begin() + static_cast<std::ptrdiff_t>(first), out.end(), is_mt);
   while (begin != out.end()) {
     auto end = std::find_if(begin + 1, out.end(), [](const RawEvent& e) {
       return e.type == EV_ABS && e.code == ABS_MT_SLOT;
@@ -60,6 +64,12 @@ void ProtocolA::put(const RawEvent& ev, std::vector<RawEvent>& out) {
       return e.type == EV_ABS && (e.code == ABS_MT_SLOT || e.code == ABS_MT_TRACKING_ID);
     });
     begin = end;
+  }
+  // mtdev stamps what it makes with the SYN_REPORT's time and passes other
+  // events on with their own: never let time run backwards in between.
+  for (std::size_t i = first; i < out.size(); ++i) {
+    out[i].t_us = std::max(out[i].t_us, last_t_us_);
+    last_t_us_ = out[i].t_us;
   }
 }
 

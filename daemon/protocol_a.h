@@ -3,6 +3,7 @@
 // contacts from frame to frame by nearest neighbour.
 #pragma once
 
+#include <cstdint>
 #include <memory>
 #include <vector>
 
@@ -30,6 +31,7 @@ class ProtocolA {
 
  private:
   std::unique_ptr<::mtdev, void (*)(::mtdev*)> mtdev_;
+  std::int64_t last_t_us_ = INT64_MIN;
 };
 
 // A protocol-A recording rewritten as protocol B (for `convert --slots`).

@@ -1,5 +1,9 @@
 #include "daemon/recording.h"
 
+#include <libevdev/libevdev.h>
+#include <linux/input.h>
+
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 
@@ -30,6 +34,17 @@ bool looks_like_libinput_record(const std::string& path) {
 // Hours of touch data fit in far less; a bigger file is not a recording
 // worth parsing into memory (yaml-cpp holds the whole document).
 constexpr std::uintmax_t max_recording_bytes = 64u << 20;
+
+int max_event_code(int type) { return libevdev_event_type_get_max(static_cast<unsigned>(type)); }
+
+std::string event_code_problem(int type, int code) {
+  if (type < 0 || type > EV_MAX) return "event type " + std::to_string(type) + " out of range";
+  const int max = max_event_code(type);
+  if (code >= 0 && code <= (max >= 0 ? max : KEY_MAX)) return {};
+  char hex[16];
+  std::snprintf(hex, sizeof hex, "%#x", static_cast<unsigned>(code));
+  return std::string("event code ") + hex + " out of range for event type " + std::to_string(type);
+}
 
 Recording read_recording(const std::string& path, const std::string& desc_path) {
   std::error_code ec;

@@ -23,6 +23,7 @@ struct Recording {
   DeviceInfo device;
   std::vector<RawEvent> events;       // times relative to the first event
   std::optional<std::string> damage;  // "path:line: reason" where reading stopped
+  int parse_passes = 0;                // times a parser went over the text (damage included): 1 per file
 };
 
 // Reads either format (detected from the content). `desc_path` names the
@@ -31,6 +32,13 @@ Recording read_recording(const std::string& path, const std::string& desc_path =
 
 Recording read_evemu(const std::string& path, const std::string& desc_path = {});
 Recording read_libinput_record(const std::string& path);
+
+// The highest code an event of `type` can carry (libevdev's table), or -1
+// for a type without a defined range. Readers refuse codes above it: an
+// EV_ABS code past ABS_MAX would index libmtdev's 64-entry axis table.
+int max_event_code(int type);
+// "" if (type, code) can come from a device, else the reason.
+std::string event_code_problem(int type, int code);
 
 // Writes `rec` as a `libinput record` (version 1) YAML document, one
 // `- evdev:` block per SYN_REPORT frame, as libinput record does.

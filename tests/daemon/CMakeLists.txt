@@ -10,3 +10,8 @@ target_link_libraries(test-live-sources PRIVATE fandeck_catch_main fandeck_daemo
 target_compile_definitions(test-live-sources PRIVATE FANDECK_TRACES="${PROJECT_SOURCE_DIR}/tests/traces")
 add_test(NAME test-live-sources COMMAND test-live-sources)
 set_tests_properties(test-live-sources PROPERTIES SKIP_REGULAR_EXPRESSION "SKIP:")
+
+# Hostile input: files that once crashed, hung or ballooned, written by the tests.
+fandeck_add_test(test-hostile
+  SOURCES trace_util.cpp test_hostile.cpp test_bounded.cpp
+  LIBS fandeck_daemon)
