@@ -13,10 +13,17 @@ endif()
 option(FANDECK_SANITIZE "Build with -fsanitize=address,undefined" OFF)
 option(FANDECK_TESTS "Build the Catch2 tests" ON)
 option(FANDECK_BENCH "Build the bench-* programs" ON)
+option(FANDECK_FUZZ "Build the libFuzzer targets (clang; tests/fuzz)" OFF)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
 if(FANDECK_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer
+                      -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+if(FANDECK_FUZZ)
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer
                       -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
 endif()
