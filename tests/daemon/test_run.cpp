@@ -7,15 +7,22 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
-#include <catch2/catch.hpp>
-#include <chrono>
-#include <fstream>
-#include <sstream>
-#include <thread>
+#include <poll.h>
 
-using namespace std::chrono_literals;
+#include <catch2/catch.hpp>
+#include <cerrno>
+#include <fstream>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <sstream>
 
 namespace {
+
+using nlohmann::json;
+
+// The longest any one wait may take before the test gives up: a guard
+// against a hung daemon, never what the test waits for.
+constexpr int guard_ms = 30000;
 
 int connect_to(const std::string& path) {
   int fd = ::socket(AF_UNIX, SOCK_STREAM | SOCK_CLOEXEC, 0);
@@ -26,7 +33,7 @@ int connect_to(const std::string& path) {
     ::close(fd);
     return -1;
   }
-  timeval tv{3, 0};
+  timeval tv{guard_ms / 1000, 0};
   setsockopt(fd, SOL_SOCKET, SO_RCVTIMEO, &tv, sizeof tv);
   return fd;
 }
@@ -44,29 +51,79 @@ std::string ask(const std::string& path, const std::string& line) {
   return reply;
 }
 
+// Whether the peer has hung up on `fd` (without waiting).
+bool hung_up(int fd) {
+  char c;
+  const ssize_t n = ::recv(fd, &c, 1, MSG_DONTWAIT | MSG_PEEK);
+  return n == 0 || (n < 0 && errno != EAGAIN && errno != EWOULDBLOCK);
+}
+
+// Plays systemd's side of sd_notify: the daemon says READY=1 once its
+// first frame is up, RELOADING=1 / READY=1 around a reload, STOPPING=1.
+struct NotifySocket {
+  std::string path;
+  int fd = -1;
+  explicit NotifySocket(std::string p) : path(std::move(p)) {
+    fd = ::socket(AF_UNIX, SOCK_DGRAM | SOCK_CLOEXEC, 0);
+    sockaddr_un a{};
+    a.sun_family = AF_UNIX;
+    std::snprintf(a.sun_path, sizeof a.sun_path, "%s", path.c_str());
+    ::unlink(path.c_str());
+    REQUIRE(::bind(fd, reinterpret_cast<sockaddr*>(&a), sizeof a) == 0);
+  }
+  ~NotifySocket() {
+    ::close(fd);
+    ::unlink(path.c_str());
+  }
+  // Reads datagrams until one holds `what`; false if none does before the guard.
+  bool wait_for(const std::string& what) {
+    for (;;) {
+      pollfd p{fd, POLLIN, 0};
+      if (::poll(&p, 1, guard_ms) != 1) return false;
+      char buf[512];
+      const ssize_t n = ::recv(fd, buf, sizeof buf, 0);
+      if (n > 0 && std::string(buf, static_cast<std::size_t>(n)).find(what) != std::string::npos) return true;
+    }
+  }
+};
+
 struct Daemon {
   pid_t pid = -1;
   std::string sock, log, config;
+  std::unique_ptr<NotifySocket> notify;
+  bool ready = false;
   explicit Daemon(const std::string& tag) {
     const std::string base = "/tmp/fandeck-run-" + tag + "-" + std::to_string(::getpid());
     sock = base + ".sock";
     log = base + ".log";
     config = base + ".toml";
+    notify = std::make_unique<NotifySocket>(base + ".notify");
     std::ofstream(config) << "[display]\nwidth = 640\nheight = 400\nfullscreen = false\n";
     pid = fork();
     if (pid == 0) {
       setenv("SDL_VIDEODRIVER", "offscreen", 1);
+      setenv("NOTIFY_SOCKET", notify->path.c_str(), 1);
       freopen(log.c_str(), "w", stderr);
       execl(FANDECK_BIN, "fandeck", "run", "--window", "--config", config.c_str(), "--control", sock.c_str(), nullptr);
       _exit(127);
     }
-    for (int i = 0; i < 100 && ::access(sock.c_str(), F_OK) != 0; ++i) std::this_thread::sleep_for(50ms);
+    ready = notify->wait_for("READY=1");  // the socket is bound before the first frame
   }
   std::string log_text() const {
     std::ifstream in(log);
     std::stringstream s;
     s << in.rdbuf();
     return s.str();
+  }
+  // The fan's state, asked for until `holds` is true of it; false if it
+  // never is within `asks` answers (each answer is one turn of the loop).
+  template <typename Pred>
+  bool wait_state(Pred holds, int asks = 20000) {
+    for (int i = 0; i < asks; ++i) {
+      const json reply = json::parse(ask(sock, "state"), nullptr, false);
+      if (reply.is_object() && reply.value("ok", false) && holds(reply["state"]["fan"])) return true;
+    }
+    return false;
   }
   ~Daemon() {
     if (pid > 0) {
@@ -78,59 +135,75 @@ struct Daemon {
   }
 };
 
+bool all_attached(const json& blades) {
+  for (const json& b : blades) {
+    if (!b.value("attached", true)) return false;
+    if (b.contains("children") && !all_attached(b["children"])) return false;
+  }
+  return true;
+}
+
 }  // namespace
 
 TEST_CASE("fandeck run: commands on the control socket act on the fan") {
   Daemon d("cmd");
-  REQUIRE(::access(d.sock.c_str(), F_OK) == 0);
-  const std::string state = ask(d.sock, "state");
-  CHECK_THAT(state, Catch::StartsWith(R"({"ok":true,"state":{"fan":{"blades":)") || Catch::Contains(R"("ok":true)"));
-  CHECK_THAT(state, Catch::Contains(R"("label":"Reds")"));
+  REQUIRE(d.ready);
+  const json state = json::parse(ask(d.sock, "state"));
+  CHECK(state["ok"] == true);
+  REQUIRE(state["state"]["fan"]["blades"].is_array());
+  CHECK(state["state"]["fan"]["blades"][0]["label"] == "Reds");
   CHECK(ask(d.sock, "grid on") == R"({"ok":true})");
-  std::this_thread::sleep_for(300ms);
-  CHECK_THAT(ask(d.sock, "state"), Catch::Contains(R"("grid":true)"));
+  CHECK(d.wait_state([](const json& fan) { return fan["grid"] == true; }));
   CHECK(ask(d.sock, "grid off") == R"({"ok":true})");
-  std::this_thread::sleep_for(1500ms);  // the blades fly back and re-attach
+  // The blades fly back and re-attach.
+  CHECK(d.wait_state([](const json& fan) { return fan["grid"] == false && all_attached(fan["blades"]); }));
   CHECK(ask(d.sock, "reorient 3") == R"({"ok":true})");
   CHECK_THAT(ask(d.sock, "reorient 99"), Catch::Contains(R"("ok":false)"));
   CHECK_THAT(ask(d.sock, "fly away"), Catch::Contains(R"("ok":false)"));
-  std::this_thread::sleep_for(2500ms);  // upright and settled
-  CHECK_THAT(ask(d.sock, "close"), Catch::Contains(R"("ok":true)"));
-  std::this_thread::sleep_for(2000ms);
-  CHECK_THAT(ask(d.sock, "state"), Catch::Contains(R"("open":0)"));
+  CHECK(ask(d.sock, "close") == R"({"ok":true})");
+  CHECK(d.wait_state([](const json& fan) { return fan["open"] == 0.0; }));
 }
 
 TEST_CASE("fandeck run: oversized and stalled clients never stall the daemon") {
   Daemon d("abuse");
-  REQUIRE(::access(d.sock.c_str(), F_OK) == 0);
+  REQUIRE(d.ready);
+  // An oversized command is answered with the reason, then the connection ends.
+  const int big = connect_to(d.sock);
   const std::string huge(64 * 1024, 'x');
-  const std::string r = ask(d.sock, huge);
-  CHECK((r.empty() || r.find(R"("ok":false)") != std::string::npos));
+  (void)::write(big, huge.data(), huge.size());
+  std::string reply;
+  char c;
+  while (::read(big, &c, 1) == 1 && c != '\n') reply += c;
+  CHECK(reply == R"({"error":"command longer than 4096 bytes","ok":false})");
+  CHECK(::read(big, &c, 1) <= 0);
+  ::close(big);
   std::vector<int> stalled;
   for (int i = 0; i < 5; ++i) stalled.push_back(connect_to(d.sock));  // connect and say nothing
   int half = connect_to(d.sock);
   (void)::write(half, "sta", 3);  // half a command, never finished
-  const auto t0 = std::chrono::steady_clock::now();
   CHECK_THAT(ask(d.sock, "state"), Catch::Contains(R"("ok":true)"));
-  CHECK(std::chrono::steady_clock::now() - t0 < 2s);
+  // Answered while the stalled clients are still connected: the daemon did
+  // not wait for them to time out (they are dropped only after 10 s idle).
+  for (int fd : stalled) CHECK_FALSE(hung_up(fd));
+  CHECK_FALSE(hung_up(half));
   for (int fd : stalled) ::close(fd);
   ::close(half);
 }
 
 TEST_CASE("fandeck run: SIGHUP with a bad file keeps the running configuration; SIGTERM ends it cleanly") {
   Daemon d("signals");
-  REQUIRE(::access(d.sock.c_str(), F_OK) == 0);
+  REQUIRE(d.ready);
   std::ofstream(d.config) << "[display]\nwidth = \"wide\"\n";
   kill(d.pid, SIGHUP);
-  std::this_thread::sleep_for(500ms);
+  CHECK(d.notify->wait_for("RELOADING=1"));
+  CHECK(d.notify->wait_for("READY=1"));  // the reload is over
   CHECK_THAT(d.log_text(), Catch::Contains(d.config + ":2: ") && Catch::Contains("keeping the running configuration"));
   CHECK_THAT(ask(d.sock, "state"), Catch::Contains(R"("ok":true)"));
-  const auto t0 = std::chrono::steady_clock::now();
   kill(d.pid, SIGTERM);
+  CHECK(d.notify->wait_for("STOPPING=1"));
   int status = 0;
   waitpid(d.pid, &status, 0);
   d.pid = -1;
-  CHECK(std::chrono::steady_clock::now() - t0 < 1s);
   CHECK(WIFEXITED(status));
   CHECK(WEXITSTATUS(status) == 0);
   CHECK(::access(d.sock.c_str(), F_OK) != 0);  // the socket is gone

@@ -131,11 +131,33 @@ TEST_CASE("signals: SIGHUP and SIGTERM become readable flags") {
   CHECK_THROWS(SignalPipe{SIGUSR1});  // only one at a time
 }
 
+namespace {
+volatile sig_atomic_t previous_handler_calls = 0;
+void previous_handler(int) { previous_handler_calls = previous_handler_calls + 1; }
+}  // namespace
+
 TEST_CASE("signals: the previous handlers come back") {
-  struct sigaction before {};
-  sigaction(SIGHUP, nullptr, &before);
-  { SignalPipe signals{SIGHUP}; }
+  struct sigaction mine {};
+  mine.sa_handler = previous_handler;
+  sigemptyset(&mine.sa_mask);
+  struct sigaction original {};
+  REQUIRE(sigaction(SIGHUP, &mine, &original) == 0);
+  previous_handler_calls = 0;
+  {
+    SignalPipe signals{SIGHUP};
+    struct sigaction during {};
+    sigaction(SIGHUP, nullptr, &during);
+    CHECK(during.sa_handler != previous_handler);  // the pipe's own handler is in place...
+    CHECK(during.sa_handler != SIG_DFL);
+    CHECK(during.sa_handler != SIG_IGN);
+    REQUIRE(raise(SIGHUP) == 0);
+    CHECK(signals.take(SIGHUP));  // ...and it, not the previous one, saw the signal
+    CHECK(previous_handler_calls == 0);
+  }
   struct sigaction after {};
   sigaction(SIGHUP, nullptr, &after);
-  CHECK(after.sa_handler == before.sa_handler);
+  CHECK(after.sa_handler == previous_handler);
+  REQUIRE(raise(SIGHUP) == 0);
+  CHECK(previous_handler_calls == 1);  // the previous handler runs again
+  sigaction(SIGHUP, &original, nullptr);
 }
