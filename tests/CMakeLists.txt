@@ -22,7 +22,7 @@ endfunction()
 add_subdirectory(tools)
 
 # One folder of tests per stage, each owned with its stage.
-foreach(area physics gestures renderer daemon kiosk)
+foreach(area physics gestures renderer daemon kiosk umock)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt)
     add_subdirectory(${area})
   endif()
