@@ -2,6 +2,7 @@
 
 #include <fcntl.h>
 #include <libevdev/libevdev.h>
+#include <poll.h>
 #include <unistd.h>
 
 #include <time.h>
@@ -10,6 +11,15 @@
 #include <cstring>
 
 namespace fandeck {
+
+namespace {
+// A removed evdev node polls POLLHUP | POLLERR (and a hung-up tty, as a
+// mocked one is, reads 0 bytes rather than failing with ENODEV).
+bool hung_up(int fd) {
+  pollfd p{fd, POLLIN, 0};
+  return ::poll(&p, 1, 0) > 0 && (p.revents & (POLLHUP | POLLERR | POLLNVAL));
+}
+}  // namespace
 
 DeviceInfo describe(const ::libevdev* dev) {
   DeviceInfo d;
@@ -82,7 +92,8 @@ void EvdevSource::read(std::vector<TouchFrame>& out) {
         flag = LIBEVDEV_READ_FLAG_NORMAL;
         continue;
       }
-      return;
+      if (!hung_up(fd_)) return;
+      rc = -ENODEV;
     }
     if (rc < 0) {  // -ENODEV: unplugged. End every touch rather than leave it stuck.
       connected_ = false;

@@ -126,6 +126,7 @@ void MockTouchscreen::plug() {
     written_ = taken_ = 0;
   }
   base_us_ = 0;  // set by the first write: events are stamped from then on
+  state_ = std::make_unique<EvdevState>(state_->device());  // a device plugged in starts untouched
   const std::string root = root_dir();
   std::filesystem::create_directories(root + "/dev/input");
   std::filesystem::create_symlink(pts, root + node_);
