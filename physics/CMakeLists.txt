@@ -3,6 +3,8 @@ find_package(glm REQUIRED)
 add_library(fandeck_physics STATIC
   stiffness.cpp
   world.cpp
+  world_step.cpp
+  world_sleep.cpp
   magic.cpp
   fan.cpp
   catalogue.cpp

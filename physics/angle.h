@@ -6,10 +6,9 @@
 
 #include <glm/vec2.hpp>
 
-namespace fandeck {
+#include "physics/maths.h"
 
-inline constexpr float kPi = 3.14159265358979323846f;
-inline constexpr float kTwoPi = 2 * kPi;
+namespace fandeck {
 
 // a - b wrapped into (-pi, pi].
 inline float wrapped_difference(float a, float b) {

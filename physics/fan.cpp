@@ -11,7 +11,6 @@ namespace fandeck {
 
 namespace {
 float rad(float deg) { return deg * kPi / 180; }
-bool finite2(glm::vec2 v) { return std::isfinite(v.x) && std::isfinite(v.y); }
 
 // A design-time slider in [0, 1]: 1 is rigid; lower is softer and bouncier
 // (frequency and damping ratio both fall).
@@ -174,7 +173,7 @@ Part Fan::hit_test(glm::vec2 at) const {
     const float d = segment_distance(at, world_.x(p), world_.x(q), &t);
     if (t > 0 && t < 1 && d <= 0.5f * width && d < best_d) best = part, best_d = d;
   };
-  if (!finite2(at)) return best;
+  if (!finite(at)) return best;
   consider({Part::Kind::cover}, params_.blade_width);
   for (int i = 0; i < blade_count(); ++i) {
     consider({Part::Kind::blade, i}, params_.blade_width);
@@ -198,7 +197,7 @@ int Fan::cover_fingers() const {
 bool Fan::finger_begin(int id, Part part, glm::vec2 p, std::int64_t t_us) {
   advance_to(t_us);
   const auto [a, b] = particles(part);
-  if (id < 0 || a < 0 || finger(id) || !finite2(p)) return false;
+  if (id < 0 || a < 0 || finger(id) || !finite(p)) return false;
   auto free = std::find_if(fingers_.begin(), fingers_.end(), [](const Finger& f) { return f.id < 0; });
   const bool hinged = part.kind == Part::Kind::sub_blade ||
                       (part.kind == Part::Kind::blade && blades_[part.blade].attached);
@@ -228,7 +227,7 @@ void Fan::set_anchor(bool on) {  // re-homed where the cover is now
 void Fan::finger_move(int id, glm::vec2 p, std::int64_t t_us) {
   advance_to(t_us);
   Finger* f = finger(id);
-  if (!f || !finite2(p)) return;
+  if (!f || !finite(p)) return;
   move_grip(world_, f->grip, p);
   if (f->part.kind != Part::Kind::blade || !params_.magic || grid_ || cover_fingers() == 0) return;
   const Blade& b = blades_[f->part.blade];
@@ -260,10 +259,10 @@ void Fan::finger_end(int id, glm::vec2 p, glm::vec2 v, std::int64_t t_us) {
   advance_to(t_us);
   Finger* f = finger(id);
   if (!f) return;
-  if (finite2(p)) move_grip(world_, f->grip, p);
+  if (finite(p)) move_grip(world_, f->grip, p);
   const Part part = f->part;
   restore_mass(part);
-  release_grip(world_, f->grip, finite2(v) ? v : glm::vec2{0, 0});
+  release_grip(world_, f->grip, finite(v) ? v : glm::vec2{0, 0});
   f->id = -1;
   if (part.kind == Part::Kind::cover && cover_fingers() == 0) {
     world_.get<ScalarGoal>(open_goal_).goal = open() >= 0.5f ? 1.0f : 0.0f;  // drift the rest of the way
@@ -276,7 +275,7 @@ void Fan::finger_end(int id, glm::vec2 p, glm::vec2 v, std::int64_t t_us) {
   const glm::vec2 hinge = world_.x(b.pivot), ring = world_.x(ring_);
   if (segment_distance(ring, hinge, world_.x(b.tip)) < params_.attach_px)  // brought back near the ring
     return dock(part.blade, params_.dock_s, slot_angle(part.blade));
-  const ShotVerdict shot = judge_shot(hinge, finite2(v) ? v : glm::vec2{0, 0}, ring, params_.damping_per_s, params_.aim);
+  const ShotVerdict shot = judge_shot(hinge, finite(v) ? v : glm::vec2{0, 0}, ring, params_.damping_per_s, params_.aim);
   if (shot.capture) dock(part.blade, static_cast<float>(shot.arrive_s), slot_angle(part.blade));
 }
 
@@ -343,7 +342,6 @@ void Fan::land_all(Blade& b) {
 void Fan::aim(ConstraintId id, float angle, bool on) {  // an angle spring's goal
   AngleRange& r = world_.get<AngleRange>(id);
   r.lo = r.hi = angle;
-  world_.refresh(id);
   world_.enable(id, on);
 }
 

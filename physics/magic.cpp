@@ -9,10 +9,6 @@
 
 namespace fandeck {
 
-namespace {
-bool finite(glm::vec2 v) { return std::isfinite(v.x) && std::isfinite(v.y); }
-}  // namespace
-
 ConstraintId add_grip(World& w, Stiffness s, int condition) {
   if (w.particle_count() == 0) return {};
   Grab g;
@@ -21,7 +17,7 @@ ConstraintId add_grip(World& w, Stiffness s, int condition) {
 }
 
 bool grip(World& w, ConstraintId slot, int a, int b, glm::vec2 touch, glm::vec2 finger, bool hinged) {
-  if (slot.kind != ConstraintKind::grab || !w.valid(slot) || !w.valid_particle(a) ||
+  if (slot.kind != kind_of<Grab>() || !w.valid(slot) || !w.valid_particle(a) ||
       !w.valid_particle(b) || !finite(touch) || !finite(finger))
     return false;
   Grab& g = w.get<Grab>(slot);
@@ -45,12 +41,12 @@ bool grip(World& w, ConstraintId slot, int a, int b, glm::vec2 touch, glm::vec2 
 }
 
 void move_grip(World& w, ConstraintId slot, glm::vec2 finger) {
-  if (slot.kind != ConstraintKind::grab || !w.valid(slot) || !finite(finger)) return;
+  if (slot.kind != kind_of<Grab>() || !w.valid(slot) || !finite(finger)) return;
   w.get<Grab>(slot).target = finger;
 }
 
 glm::vec2 gripped_point(const World& w, ConstraintId slot) {
-  if (slot.kind != ConstraintKind::grab || !w.valid(slot)) return {0, 0};
+  if (slot.kind != kind_of<Grab>() || !w.valid(slot)) return {0, 0};
   const Grab& g = w.get<Grab>(slot);
   glm::vec2 m = (1 - g.t) * w.x(g.a) + g.t * w.x(g.b);
   const glm::vec2 d = w.x(g.b) - w.x(g.a);
@@ -60,7 +56,7 @@ glm::vec2 gripped_point(const World& w, ConstraintId slot) {
 }
 
 void release_grip(World& w, ConstraintId slot, glm::vec2 velocity) {
-  if (slot.kind != ConstraintKind::grab || !w.valid(slot)) return;
+  if (slot.kind != kind_of<Grab>() || !w.valid(slot)) return;
   Grab& g = w.get<Grab>(slot);
   if (!g.head.enabled) return;
   g.head.enabled = false;
@@ -93,13 +89,13 @@ Flight add_flight(World& w, int body) {
 void fly_body(World& w, const Flight& f, Pose goal, double duration_s) {
   if (f.body < 0 || !w.valid(f.first)) return;
   for (int k = 0; k < w.body(f.body).count; ++k)
-    w.fly({ConstraintKind::telekinesis, f.first.index + k}, w.posed(f.body, k, goal), duration_s);
+    w.fly({kind_of<Telekinesis>(), f.first.index + k}, w.posed(f.body, k, goal), duration_s);
 }
 
 void land(World& w, const Flight& f) {
   if (f.body < 0 || !w.valid(f.first)) return;
   for (int k = 0; k < w.body(f.body).count; ++k)
-    w.enable({ConstraintKind::telekinesis, f.first.index + k}, false);
+    w.enable({kind_of<Telekinesis>(), f.first.index + k}, false);
 }
 
 bool flying(const World& w, const Flight& f) {
@@ -107,7 +103,7 @@ bool flying(const World& w, const Flight& f) {
 }
 
 bool arrived(const World& w, const Flight& f) {
-  return flying(w, f) && w.time() >= w.get<Telekinesis>(f.first).t1;
+  return flying(w, f) && w.substeps_done() >= w.get<Telekinesis>(f.first).k1;
 }
 
 ShotVerdict judge_shot(glm::vec2 from, glm::vec2 velocity, glm::vec2 dock, float damping_per_s,

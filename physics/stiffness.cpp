@@ -3,13 +3,10 @@
 #include <algorithm>
 #include <cmath>
 
+#include "physics/maths.h"
+
 namespace fandeck {
 
-namespace {
-constexpr double kPi = 3.14159265358979323846;
-
-bool finite(float v) { return std::isfinite(v); }
-}  // namespace
 
 Stiffness Stiffness::spring(float hz, float zeta) {
   Stiffness s;

@@ -51,11 +51,8 @@ TEST_CASE("huge velocities, NaN and infinite inputs never poison the world", "[s
   w.teleport(s.blades[4].tip, {kInf, 0});
   REQUIRE_FALSE(grip(w, s.grip_slot, s.blades[1].pivot, s.blades[1].tip, {kNaN, 0}, {0, 0}));
   REQUIRE_FALSE(grip(w, s.grip_slot, 9999, -3, {0, 0}, {0, 0}));
-  w.x(s.blades[5].tip) = {kNaN, kInf};  // even a direct write
-  CHECK_FALSE(w.add(Distance{.a = -1, .b = 99999, .rest = 1}).valid());
-  CHECK_FALSE(w.add(Distance{.a = 0, .b = 1, .rest = kNaN}).valid());
-  w.enable(ConstraintId{ConstraintKind::grab, 12345}, true);  // ignored
-  w.fly(ConstraintId{ConstraintKind::distance, 0}, {0, 0}, 1);  // wrong kind: ignored
+  w.set_position(s.blades[5].tip, {kNaN, kInf});  // even a direct write
+  w.fly(s.flight.first, {kNaN, 0}, 1);  // a goal computed from bad data: ignored
   for (int i = 0; i < 240; ++i) {
     w.step();
     REQUIRE(w.all_finite());

@@ -125,9 +125,8 @@ TEST_CASE("ordering force field: a blade pushed round never passes its neighbour
   // Drive blade 0 clockwise by 200 degrees; all others must stay ahead by 5.
   for (int s = 0; s < 240; ++s) {
     const float a = deg(200.0f * s / 240);
-    w.x(bl[0].tip) = 100.0f * unit_at(a);
-    w.x_prev(bl[0].tip) = w.x(bl[0].tip);
     w.set_inverse_mass(bl[0].tip, 0);
+    w.teleport(bl[0].tip, 100.0f * unit_at(a));
     w.step();
     for (int i = 0; i + 1 < 5; ++i)
       REQUIRE(wrapped_difference(blade_angle(w, bl[i + 1]), blade_angle(w, bl[i])) >= deg(4.5f));
@@ -185,7 +184,7 @@ TEST_CASE("bounds, centre goal and shape matching", "[world]") {
   const int b = s.add_body(tri, ws);
   s.add(ShapeMatch{.body = b});
   const ConstraintId goal = s.add(CentreGoal{.body = b, .goal = {200, 100}}, Stiffness::settle(0.2f));
-  s.x(b * 0 + 1) += glm::vec2{15, -10};  // dent the shape
+  s.set_position(1, s.x(1) + glm::vec2{15, -10});  // dent the shape
   for (int i = 0; i < 240; ++i) s.step();
   CHECK(s.centre(b).x == Approx(200).margin(0.5));
   CHECK(glm::length(s.x(1) - s.x(0)) == Approx(40).margin(0.5));
@@ -203,7 +202,7 @@ void fence(World& w, void* user, float k) {
   auto& f = *static_cast<Fence*>(user);
   const glm::vec2 d = w.x(f.p) - f.centre;
   const float l = glm::length(d);
-  if (l > f.radius) w.x(f.p) -= k * (l - f.radius) / l * d;
+  if (l > f.radius) w.set_position(f.p, w.x(f.p) - k * (l - f.radius) / l * d);
 }
 }  // namespace
 
@@ -230,7 +229,7 @@ TEST_CASE("resting particles sleep, and wake the moment anything pushes them", "
                      .lo = deg(10), .hi = deg(180), .shock = true});
   for (int i = 0; i < 60; ++i) w.step();
   CHECK(w.at_rest());
-  CHECK(w.resting(bl[3].tip));
+  CHECK(w.asleep(bl[3].tip));
   const std::uint64_t frozen = w.hash();
   for (int i = 0; i < 60; ++i) w.step();
   CHECK(w.hash() == frozen);  // resting means bit-for-bit still
@@ -248,8 +247,8 @@ TEST_CASE("resting particles sleep, and wake the moment anything pushes them", "
   // A direct write to a resting particle is noticed too.
   release_grip(w, g, {0, 0});
   for (int i = 0; i < 360; ++i) w.step();
-  REQUIRE(w.resting(bl[3].tip));
-  w.x(bl[3].tip) = {0, 300};  // far off its rod
+  REQUIRE(w.asleep(bl[3].tip));
+  w.set_position(bl[3].tip, {0, 300});  // far off its rod
   w.step();
   CHECK(glm::length(w.x(bl[3].tip)) == Approx(100).margin(0.5));
 }

@@ -1,0 +1,166 @@
+// AngleRange: the angle of segment p->q, measured from segment r0->r1 (or
+// from the +x axis when r0 < 0), stays within [lo, hi] (wrapped, radians,
+// clockwise on screen positive). lo == hi is an angle spring: a rotation goal
+// about the pivot p. With scalar >= 0 the range is [lo + lo_per_scalar s,
+// hi + hi_per_scalar s] (e.g. the fan's open state): read only, or, with
+// push_scalar, coupled both ways (moving the angle moves the scalar, by its
+// inverse mass).
+#pragma once
+
+#include <algorithm>
+#include <cmath>
+
+#include "physics/angle.h"
+#include "physics/constraint.h"
+
+namespace fandeck {
+
+struct AngleRange {
+  static constexpr const char* kName = "AngleRange";
+  std::int32_t p = 0, q = 0, r0 = -1, r1 = -1;
+  float lo = 0, hi = 0;
+  std::int32_t scalar = -1;
+  float lo_per_scalar = 0, hi_per_scalar = 0;
+  bool push_scalar = false;
+  // Shock propagation (Guendelman et al. 2003): the segment met first in the
+  // current sweep direction is treated as immovable, so a push travels down a
+  // whole chain of ordered blades in one sweep instead of fading by half per
+  // link; alternate sweeps (odd iterations) carry pushes the other way.
+  // Sides of very different mass (over 4x) are weighted by mass as usual.
+  bool shock = false;
+  // p and r0 sit on hinges: turn the segments about them (move q and r1 only),
+  // rather than waste half of each correction on a pivot the hinge pulls back.
+  bool hinged = false;
+  // Derived from lo / hi by prepare() (the World calls it after every add or
+  // edit): mid-range direction and half-width, so the solver tests
+  // containment with products only, and the bounds' directions to measure a
+  // violation from the nearer bound.
+  float cos_mid = 1, sin_mid = 0, sin2_half = 0;
+  float cos_lo = 1, sin_lo = 0, cos_hi = 1, sin_hi = 0;
+  bool wide = false;  // half-width > 90 degrees (test the complement cone)
+  ConstraintHead head{};  // last, so designated initialisers can skip it
+};
+
+inline const char* check(const AngleRange& c, const Extent& e) {
+  if (!e.particle(c.p) || !e.particle(c.q)) return "particle out of range";
+  if (!((c.r0 < 0 && c.r1 < 0) || (e.particle(c.r0) && e.particle(c.r1)))) return "reference out of range";
+  if (c.scalar >= 0 && !e.scalar(c.scalar)) return "scalar out of range";
+  if (!finite(c.lo) || !finite(c.hi) || !finite(c.lo_per_scalar) || !finite(c.hi_per_scalar))
+    return "range not finite";
+  return nullptr;
+}
+
+inline void prepare(AngleRange& c) {
+  if (c.hi < c.lo) std::swap(c.lo, c.hi);
+  const float mid = 0.5f * (c.lo + c.hi);
+  const float half = std::min(0.5f * (c.hi - c.lo), kPi);
+  c.cos_mid = std::cos(mid);
+  c.sin_mid = std::sin(mid);
+  c.wide = half > 0.5f * kPi;
+  const float sh = std::sin(c.wide ? kPi - half : half);
+  c.sin2_half = sh * sh;
+  c.cos_lo = std::cos(c.lo);
+  c.sin_lo = std::sin(c.lo);
+  c.cos_hi = std::cos(c.hi);
+  c.sin_hi = std::sin(c.hi);
+}
+
+template <class V>
+void links(const AngleRange& c, const Extent&, V&& v) {
+  v.particle(c.p), v.particle(c.q);
+  if (c.r0 >= 0) v.particle(c.r0), v.particle(c.r1);
+  if (c.scalar >= 0) v.scalar(c.scalar);
+}
+
+// The violation of a fixed range (no scalar), by products only; false inside.
+inline bool angle_error(const AngleRange& c, glm::vec2 u, glm::vec2 rv, float uu, float rr, float& C) {
+  const glm::vec2 rm{c.cos_mid * rv.x - c.sin_mid * rv.y, c.sin_mid * rv.x + c.cos_mid * rv.y};
+  const float cs = rm.x * u.x + rm.y * u.y, sn = rm.x * u.y - rm.y * u.x;
+  const float nn = uu * rr;
+  const bool inside = c.wide ? !(cs < 0 && sn * sn < c.sin2_half * nn) : (cs >= 0 && sn * sn <= c.sin2_half * nn);
+  if (inside) return false;
+  // Outside: measure from the nearer bound, where the pseudo-angle is
+  // accurate (it is the sine of a small angle).
+  const bool above = sn > 0;
+  const float cb = above ? c.cos_hi : c.cos_lo, sb = above ? c.sin_hi : c.sin_lo;
+  const glm::vec2 rb{cb * rv.x - sb * rv.y, sb * rv.x + cb * rv.y};
+  const float inv = 1 / std::sqrt(nn);
+  C = pseudo_angle((rb.x * u.y - rb.y * u.x) * inv, (rb.x * u.x + rb.y * u.y) * inv);
+  return above ? C >= 0 : C <= 0;  // else rounding at the boundary
+}
+
+// The violation of a range scaled by a scalar, and d C / d scalar.
+inline bool scalar_error(const AngleRange& c, const Solve& s, glm::vec2 u, glm::vec2 rv, float& C, float& gs) {
+  const float th = std::atan2(cross(rv, u), rv.x * u.x + rv.y * u.y);
+  const float sv = s.s[c.scalar];
+  float lo = c.lo + c.lo_per_scalar * sv, hi = c.hi + c.hi_per_scalar * sv;
+  if (hi < lo) hi = lo;
+  const float half = std::min(0.5f * (hi - lo), kPi);
+  const float d = wrapped_difference(th, 0.5f * (lo + hi));
+  if (std::fabs(d) <= half) return false;
+  C = d > 0 ? d - half : d + half;
+  gs = d > 0 ? -c.hi_per_scalar : -c.lo_per_scalar;
+  return true;
+}
+
+inline void project(AngleRange& c, const Solve& s) {
+  glm::vec2* x = s.x;
+  const glm::vec2* xp = s.xp;
+  const float* w = s.w;
+  const glm::vec2 u = x[c.q] - x[c.p];
+  const glm::vec2 rv = c.r0 < 0 ? glm::vec2{1, 0} : x[c.r1] - x[c.r0];
+  const float uu = u.x * u.x + u.y * u.y, rr = rv.x * rv.x + rv.y * rv.y;
+  if (!(uu > 1e-12f) || !(rr > 1e-12f)) return;
+  float C = 0, gs = 0;
+  if (!(c.scalar < 0 ? angle_error(c, u, rv, uu, rr, C) : scalar_error(c, s, u, rv, C, gs))) return;
+  if (std::fabs(C) * std::sqrt(uu) <= s.slop) return;  // within slop at the tip
+  const glm::vec2 gu = perp(u) / uu;
+  const glm::vec2 gr = c.r0 < 0 ? glm::vec2{0, 0} : perp(rv) / rr;
+  float wp = c.hinged ? 0 : w[c.p], wq = w[c.q];
+  float wr0 = c.r0 < 0 || c.hinged ? 0 : w[c.r0], wr1 = c.r0 < 0 ? 0 : w[c.r1];
+  const float ws = c.scalar < 0 || !c.push_scalar ? 0 : s.sw[c.scalar];
+  const float Wu = (wp + wq) / uu, Wr = c.r0 < 0 ? 0 : (wr0 + wr1) / rr;
+  float W = Wu + Wr + ws * gs * gs;
+  // The side met first in this sweep holds, unless the other is far heavier
+  // (a gripped blade): then mass decides.
+  if (c.shock && Wu > 0 && Wr > 0 && Wu < 4 * Wr && Wr < 4 * Wu) {
+    if (s.odd) wp = wq = 0, W -= Wu;
+    else wr0 = wr1 = 0, W -= Wr;
+  }
+  if (!(W > 0)) return;
+  const StiffnessCoeffs& k = s.k[c.head.stiffness];
+  float dC = 0;
+  if (k.gamma != 0) {
+    const glm::vec2 du = (x[c.q] - xp[c.q]) - (x[c.p] - xp[c.p]);
+    dC = gu.x * du.x + gu.y * du.y;
+    if (c.r0 >= 0) {
+      const glm::vec2 dr = (x[c.r1] - xp[c.r1]) - (x[c.r0] - xp[c.r0]);
+      dC -= gr.x * dr.x + gr.y * dr.y;
+    }
+    if (c.scalar >= 0) dC += gs * (s.s[c.scalar] - s.sp[c.scalar]);
+  }
+  float dl = row(k, C, W, c.head.lambda, dC);
+  if (ws > 0) {
+    float& sv = s.s[c.scalar];
+    const float want = sv + ws * gs * dl;
+    const float got = std::clamp(want, s.s_lo[c.scalar], s.s_hi[c.scalar]);
+    if (got != want) {  // the scalar is at its bound: the rest moves the particles
+      const float Wp = W - ws * gs * gs;
+      const float rest = C + gs * (got - sv);
+      sv = got;
+      if (!(Wp > 0)) return;
+      float fresh = 0;
+      dl = row(k, rest, Wp, fresh, dC);
+    } else {
+      sv = want;
+    }
+  }
+  x[c.q] += (wq * dl) * gu;
+  x[c.p] -= (wp * dl) * gu;
+  if (c.r0 >= 0) {
+    x[c.r1] -= (wr1 * dl) * gr;
+    x[c.r0] += (wr0 * dl) * gr;
+  }
+}
+
+}  // namespace fandeck
