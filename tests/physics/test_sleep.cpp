@@ -1,0 +1,110 @@
+// Sleep that engages: the default fan falls fully asleep after every kind of
+// interaction, an asleep fan costs no work, and waking is exact.
+#include <catch2/catch.hpp>
+
+#include <glm/geometric.hpp>
+
+#include "physics/angle.h"
+#include "physics/fan.h"
+
+using namespace fandeck;
+
+namespace {
+
+constexpr std::int64_t kStep = 1000000 / 120 + 1;
+
+struct Table {
+  Fan fan;
+  std::int64_t t = 0;
+  glm::vec2 x(int p) const { return fan.world().x(p); }
+  glm::vec2 ring() const { return x(fan.particles({Part::Kind::cover})[0]); }
+  glm::vec2 on(Part part, float u) const {
+    const auto [p, q] = fan.particles(part);
+    return x(p) + u * (x(q) - x(p));
+  }
+  // Seconds until every particle and scalar sleeps (at most `limit`).
+  double until_asleep(double limit = 6) {
+    const std::int64_t t0 = t;
+    while (!fan.world().asleep() && t - t0 < limit * 1e6) fan.advance_to(t += kStep);
+    return (t - t0) / 1e6;
+  }
+  void leaf(int blade, float degrees, int id = 1) {
+    const float a0 = fan.angle({Part::Kind::blade, blade});
+    REQUIRE(fan.finger_begin(id, {Part::Kind::blade, blade}, ring() + 270.0f * unit_at(a0), t));
+    for (int k = 1; k <= 40; ++k)
+      fan.finger_move(id, ring() + 270.0f * unit_at(a0 + degrees * kPi / 180 * k / 40), t += kStep);
+    fan.finger_end(id, ring() + 270.0f * unit_at(a0 + degrees * kPi / 180), {0, 0}, t);
+  }
+  void detach(int blade) {
+    fan.finger_begin(9, {Part::Kind::cover}, on({Part::Kind::cover}, 0.5f), t);
+    const glm::vec2 g = on({Part::Kind::blade, blade}, 0.9f), out = glm::normalize(g - ring());
+    fan.finger_begin(1, {Part::Kind::blade, blade}, g, t);
+    for (int k = 1; k <= 60; ++k) fan.finger_move(1, g + 8.0f * k * out, t += kStep);
+    fan.finger_end(9, on({Part::Kind::cover}, 0.5f), {0, 0}, t);
+    fan.finger_end(1, g + 480.0f * out, {0, 0}, t += kStep);
+  }
+};
+
+}  // namespace
+
+TEST_CASE("the fan falls fully asleep after a leaf, close, open, detach, grid and back", "[sleep][fan]") {
+  Table tb;
+  CHECK(tb.until_asleep() < 3);  // a fresh fan settles into its layout
+  tb.leaf(5, 25);
+  CHECK(tb.until_asleep() < 3);
+  tb.fan.tap({Part::Kind::cover}, tb.t);  // close
+  CHECK(tb.until_asleep() < 3);
+  tb.fan.tap({Part::Kind::cover}, tb.t);  // open
+  CHECK(tb.until_asleep() < 3);
+  tb.detach(6);
+  REQUIRE_FALSE(tb.fan.attached(6));
+  CHECK(tb.until_asleep() < 3);
+  tb.fan.set_grid(true, tb.t);
+  CHECK(tb.until_asleep() < 3);
+  tb.fan.set_grid(false, tb.t);
+  CHECK(tb.until_asleep() < 3);
+  CHECK(tb.fan.at_rest());
+  // Asleep means still: no creep, bit for bit, however long it is left.
+  const std::uint64_t still = tb.fan.world().hash();
+  tb.fan.advance_to(tb.t += 30'000'000);
+  CHECK(tb.fan.world().hash() == still);
+  CHECK(tb.fan.world().asleep());
+}
+
+TEST_CASE("a finger on an asleep fan wakes what it moves, and the push reaches the neighbours", "[sleep][fan]") {
+  Table tb;
+  REQUIRE(tb.until_asleep() < 3);
+  const float next = tb.fan.angle({Part::Kind::blade, 6});
+  tb.leaf(5, 30);  // far past blade 6's slot: the ordering must push it on
+  CHECK_FALSE(tb.fan.world().asleep());
+  CHECK(wrapped_difference(tb.fan.angle({Part::Kind::blade, 6}), next) > 10 * kPi / 180);
+  CHECK(wrapped_difference(tb.fan.angle({Part::Kind::blade, 6}), tb.fan.angle({Part::Kind::blade, 5})) > 0);
+}
+
+namespace {
+// Leaf, fall asleep, stay idle for `idle_us` of fan time (0: the idle steps
+// are skipped, as the Table does), then the same interaction and settle.
+std::uint64_t after_idle(std::int64_t idle_us, std::uint64_t* asleep_hash) {
+  Table tb;
+  tb.leaf(3, -8);
+  REQUIRE(tb.until_asleep() < 3);
+  *asleep_hash = tb.fan.world().hash();
+  tb.fan.advance_to(tb.t += idle_us);
+  CHECK(tb.fan.world().hash() == *asleep_hash);
+  tb.leaf(7, 15);
+  tb.fan.tap({Part::Kind::cover}, tb.t);
+  tb.fan.advance_to(tb.t += 1'500'000);
+  return tb.fan.world().hash();
+}
+}  // namespace
+
+TEST_CASE("waking is exact: an asleep fan stepped is bit-identical to one whose idle steps were skipped",
+          "[sleep][fan][determinism]") {
+  std::uint64_t a0 = 0, b0 = 0, c0 = 0;
+  const std::uint64_t stepped = after_idle(5'000'000, &a0);  // 600 idle steps
+  const std::uint64_t skipped = after_idle(0, &b0);
+  const std::uint64_t long_idle = after_idle(3'600'000'000, &c0);  // an hour (catch-up capped)
+  CHECK(a0 == b0);
+  CHECK(stepped == skipped);
+  CHECK(long_idle == skipped);
+}
