@@ -76,6 +76,10 @@ class Canvas {
         static_cast<std::uint32_t>(b + (((c.b - b) * k) >> 8));
   }
 
+  void clear(std::uint32_t argb) {
+    for (int y = 0; y < height_; ++y) std::fill(row(y), row(y) + width_, argb);
+  }
+
   // Vertical gradient with a vignette, dithered so dark ramps do not band.
   // Computed once per size and style, then copied each frame.
   void paint_background(const Style& style);

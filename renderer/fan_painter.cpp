@@ -12,8 +12,6 @@ namespace fandeck {
 namespace {
 
 constexpr Colour kBlack{0, 0, 0};
-constexpr int kMaxDepth = 8;           // sub-blade nesting drawn; deeper is bad input
-constexpr std::size_t kMaxItems = 4096;  // shapes drawn per frame; more is bad input
 
 Colour to_rgb(const std::array<std::uint8_t, 3>& c) { return {c[0], c[1], c[2]}; }
 
@@ -29,6 +27,8 @@ double luminance(Colour c) {
   };
   return 0.2126 * lin(c.r) + 0.7152 * lin(c.g) + 0.0722 * lin(c.b);
 }
+
+}  // namespace
 
 // The shadow of `shape`, except where the shape's own body will cover it.
 void paint_shadow(Canvas& canvas, const BladeShape& shape, const Style& style) {
@@ -55,12 +55,6 @@ void paint_shadow(Canvas& canvas, const BladeShape& shape, const Style& style) {
     }
   }
 }
-
-struct Rim {
-  float inset;
-  Colour colour;
-  float alpha;
-};
 
 void paint_body(Canvas& canvas, const BladeShape& s, Colour fill, const Style& style, const Rim* rim) {
   // Blades get a dark edge; the cover a trim in its rim colour, which also
@@ -136,21 +130,6 @@ void paint_label(Canvas& canvas, TextCache& text, const Style& style, const Blad
   });
 }
 
-struct Rivet {
-  glm::vec2 at;
-  float radius;
-};
-
-void note_rivet(std::vector<Rivet>& rivets, const BladeShape& s) {
-  const float r = std::clamp(s.radius() * 0.55f, 3.0f, 14.0f);
-  for (auto& k : rivets)
-    if (std::abs(k.at.x - s.pivot().x) < 0.5f && std::abs(k.at.y - s.pivot().y) < 0.5f) {
-      k.radius = std::max(k.radius, r);
-      return;
-    }
-  rivets.push_back({s.pivot(), r});
-}
-
 void paint_rivet(Canvas& canvas, const Style& style, const Rivet& k) {
   const int w = canvas.width(), h = canvas.height();
   const glm::vec2 c = k.at;
@@ -165,24 +144,6 @@ void paint_rivet(Canvas& canvas, const Style& style, const Rivet& k) {
   fill_sdf(canvas, box_around(hl, k.radius * 0.4f + 1, w, h), circle(hl, k.radius * 0.35f),
            Colour{255, 255, 255}, 0.55f);
 }
-
-// One shape in draw order.
-struct Item {
-  const BladeSnapshot* blade;
-  std::optional<BladeShape> shape;
-  bool cover;
-  int depth;
-};
-
-// Draw order: each blade's children (recursively) beneath it, blades in
-// snapshot order, the cover last.
-void flatten(const BladeSnapshot& b, const Style& style, int depth, std::vector<Item>& out) {
-  if (depth > kMaxDepth || out.size() >= kMaxItems) return;
-  for (const auto& child : b.children) flatten(child, style, depth + 1, out);
-  out.push_back({&b, BladeShape::from(b, style.pivot_width_ratio), false, depth});
-}
-
-}  // namespace
 
 double contrast_ratio(Colour a, Colour b) {
   const double la = luminance(a), lb = luminance(b);
@@ -202,35 +163,21 @@ Colour cover_fill(const Style& style, Colour rgb) {
   return mix(kBlack, rgb, std::clamp(style.cover_shade, 0.0f, 1.0f));
 }
 
-void paint_fan(Canvas& canvas, TextCache& text, const Style& style, const FanSnapshot& fan) {
+void paint_fan(Canvas& canvas, TextCache& text, const Style& style, const DrawList& list) {
   canvas.paint_background(style);
-  std::vector<Item> items;
-  for (const auto& b : fan.blades) flatten(b, style, 0, items);
-  items.push_back({&fan.cover, BladeShape::from(fan.cover, style.pivot_width_ratio), true, 0});
-
-  std::vector<Rivet> rivets;
-  for (std::size_t i = 0; i < items.size(); ++i) {
-    const Item& it = items[i];
-    if (!it.shape) continue;
-    if (it.blade->attached && it.depth == 0) note_rivet(rivets, *it.shape);
-    // A shape wholly under a later one (a collapsed sub-blade under its
-    // parent, the blades of a closed fan under the cover) changes no visible
-    // pixel, but its shadow would darken the one above: leave it out. The
-    // quarter pixel of slack lets identical shapes (a stack) hide each other
-    // despite rounding.
-    bool hidden = false;
-    for (std::size_t j = i + 1; j < items.size() && !hidden; ++j)
-      hidden = items[j].shape && items[j].shape->covers(*it.shape, -0.25f);
-    if (hidden) continue;
-
-    const Colour own = to_rgb(it.blade->rgb);
-    const Colour fill = it.cover ? cover_fill(style, own) : own;
-    const Rim rim{style.cover_rim_inset_px, style.cover_rim, style.cover_rim_alpha};
-    paint_shadow(canvas, *it.shape, style);
-    paint_body(canvas, *it.shape, fill, style, it.cover ? &rim : nullptr);
-    paint_label(canvas, text, style, *it.shape, it.blade->label, fill, it.cover);
+  const Rim rim{style.cover_rim_inset_px, style.cover_rim, style.cover_rim_alpha};
+  for (const DrawItem& it : list.items()) {
+    const Colour fill = item_fill(style, it);
+    paint_shadow(canvas, it.shape, style);
+    paint_body(canvas, it.shape, fill, style, it.cover ? &rim : nullptr);
+    paint_label(canvas, text, style, it.shape, it.blade->label, fill, it.cover);
   }
-  for (const auto& k : rivets) paint_rivet(canvas, style, k);
+  for (const auto& k : list.rivets()) paint_rivet(canvas, style, k);
+}
+
+Colour item_fill(const Style& style, const DrawItem& it) {
+  const Colour own = to_rgb(it.blade->rgb);
+  return it.cover ? cover_fill(style, own) : own;
 }
 
 }  // namespace fandeck

@@ -8,14 +8,35 @@
 // edge, so overlapping blades of similar colour still read apart.
 #pragma once
 
-#include "physics/fan_snapshot.h"
+#include <string>
+
+#include "renderer/blade_shape.h"
 #include "renderer/canvas.h"
+#include "renderer/draw_list.h"
 #include "renderer/style.h"
 #include "renderer/text.h"
 
 namespace fandeck {
 
-void paint_fan(Canvas& canvas, TextCache& text, const Style& style, const FanSnapshot& fan);
+void paint_fan(Canvas& canvas, TextCache& text, const Style& style, const DrawList& list);
+
+// The parts of one shape, also used to rasterise the GPU path's cached layers.
+struct Rim {  // the cover's trim
+  float inset;
+  Colour colour;
+  float alpha;
+};
+// The soft shadow of `shape` moved by style.shadow_offset, except where the
+// shape's own body will cover it.
+void paint_shadow(Canvas& canvas, const BladeShape& shape, const Style& style);
+// The body with its antialiased edge and outline band (or the cover's rim).
+void paint_body(Canvas& canvas, const BladeShape& s, Colour fill, const Style& style, const Rim* rim);
+// The label along the axis, turned to read upright, clipped inside the edge.
+void paint_label(Canvas& canvas, TextCache& text, const Style& style, const BladeShape& s,
+                 const std::string& label, Colour fill, bool title);
+void paint_rivet(Canvas& canvas, const Style& style, const Rivet& k);
+// The fill of an item: its own colour, or the cover's shade of it.
+Colour item_fill(const Style& style, const DrawItem& it);
 
 // The label colour (style.text_dark or text_light) that contrasts more with
 // `fill`, by WCAG relative luminance.

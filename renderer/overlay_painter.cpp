@@ -11,7 +11,6 @@ namespace {
 constexpr Colour kBlack{0, 0, 0};
 constexpr Colour kWhite{255, 255, 255};
 constexpr int kHudPx = 15;
-constexpr std::size_t kMaxTouches = 64;  // more is bad input; drawing them all would only hide the fan
 
 auto always(glm::vec2) { return 1.0f; }
 
@@ -27,6 +26,8 @@ std::string number(double v, const char* fmt) {
   std::snprintf(buf, sizeof buf, fmt, v);
   return buf;
 }
+
+}  // namespace
 
 void paint_touch(Canvas& canvas, TextCache& text, const Style& style, const OverlayTouch& t) {
   const int w = canvas.width(), h = canvas.height();
@@ -67,7 +68,9 @@ void paint_hud(Canvas& canvas, TextCache& text, const Overlay& o) {
                             Colour{235, 238, 242}, always);
 }
 
-}  // namespace
+std::string hud_text(const Overlay& o) {
+  return number(o.fps, "%.1f") + "|" + number(o.latency_ms, "%.1f") + "|" + o.gesture;
+}
 
 void paint_overlay(Canvas& canvas, TextCache& text, const Style& style, const Overlay& overlay) {
   std::size_t n = 0;

@@ -4,8 +4,10 @@
 #include <SDL_image.h>
 
 #include "renderer/canvas.h"
+#include "renderer/draw_list.h"
 #include "renderer/fan_painter.h"
 #include "renderer/font_path.h"
+#include "renderer/gpu_painter.h"
 #include "renderer/overlay_painter.h"
 #include "renderer/text.h"
 
@@ -21,7 +23,25 @@ std::string sdl_error(const char* what) { return std::string(what) + ": " + SDL_
 
 }  // namespace
 
-Renderer::Renderer(const RendererOptions& options) : options_(options) {}
+Renderer::Renderer(const RendererOptions& options) : options_(options), list_(std::make_unique<DrawList>()) {}
+
+const char* backend_name(Backend b) {
+  switch (b) {
+    case Backend::cpu: return "cpu";
+    case Backend::gpu: return "gpu";
+    case Backend::automatic: return "auto";
+  }
+  return "auto";
+}
+
+bool parse_backend(const std::string& s, Backend& out) {
+  for (Backend b : {Backend::cpu, Backend::gpu, Backend::automatic})
+    if (s == backend_name(b)) {
+      out = b;
+      return true;
+    }
+  return false;
+}
 
 std::unique_ptr<Renderer> Renderer::create(const RendererOptions& options, std::string* error) {
   std::unique_ptr<Renderer> r(new Renderer(options));
@@ -32,6 +52,21 @@ std::unique_ptr<Renderer> Renderer::create(const RendererOptions& options, std::
   }
   r->text_ = std::make_unique<TextCache>(std::move(fonts));
 
+  if (options.backend != Backend::cpu) {
+    std::string why;
+    if (r->open_gpu(&why)) return r;
+    if (options.backend == Backend::gpu) {
+      set_error(error, "GPU renderer: " + why);
+      return nullptr;
+    }
+    // Automatic: start again on the CPU, from a clean slate.
+    RendererOptions cpu = options;
+    cpu.backend = Backend::cpu;
+    r.reset();
+    auto fallback = create(cpu, error);
+    if (fallback) fallback->fallback_ = why;
+    return fallback;
+  }
   if (options.target == Target::offscreen) {
     r->canvas_ = Canvas::create(options.width, options.height);
     if (!r->canvas_) {
@@ -49,6 +84,8 @@ bool Renderer::open_window(std::string* error) {
   // Software means no GPU at all: otherwise SDL may open an OpenGL context
   // just to decide how to back the window surface.
   if (options_.software) SDL_SetHint(SDL_HINT_FRAMEBUFFER_ACCELERATION, "0");
+  // KMSDRM: two buffers, not three, so a frame reaches the panel one refresh sooner.
+  SDL_SetHint(SDL_HINT_VIDEO_DOUBLE_BUFFER, "1");
   if (SDL_InitSubSystem(SDL_INIT_VIDEO) != 0) {
     set_error(error, sdl_error("SDL video"));
     return false;
@@ -58,7 +95,10 @@ bool Renderer::open_window(std::string* error) {
   int w = options_.width, h = options_.height;
   Uint32 flags = SDL_WINDOW_ALLOW_HIGHDPI;
   int x = SDL_WINDOWPOS_CENTERED, y = SDL_WINDOWPOS_CENTERED;
-  if (full) {
+  if (options_.target == Target::offscreen) {  // GPU offscreen: the window only carries the context
+    flags = SDL_WINDOW_HIDDEN;
+    w = h = 16;
+  } else if (full) {
     flags |= SDL_WINDOW_FULLSCREEN_DESKTOP;
     x = y = static_cast<int>(SDL_WINDOWPOS_CENTERED_DISPLAY(options_.display));
     SDL_DisplayMode mode;
@@ -75,14 +115,18 @@ bool Renderer::open_window(std::string* error) {
     set_error(error, sdl_error("SDL window"));
     return false;
   }
-  const Uint32 vsync = options_.vsync ? SDL_RENDERER_PRESENTVSYNC : 0;
-  if (!options_.software) sdl_renderer_ = SDL_CreateRenderer(window_, -1, SDL_RENDERER_ACCELERATED | vsync);
-  if (!sdl_renderer_) sdl_renderer_ = SDL_CreateRenderer(window_, -1, SDL_RENDERER_SOFTWARE | vsync);
+  const bool gpu = options_.backend != Backend::cpu;
+  if (!options_.software || gpu) sdl_renderer_ = SDL_CreateRenderer(window_, -1, SDL_RENDERER_ACCELERATED);
+  if (!sdl_renderer_ && !gpu) sdl_renderer_ = SDL_CreateRenderer(window_, -1, SDL_RENDERER_SOFTWARE);
   if (!sdl_renderer_) {
     set_error(error, sdl_error("SDL renderer"));
     return false;
   }
+  // The swap interval once the context exists (a flag at creation is
+  // applied before some drivers have one).
+  SDL_RenderSetVSync(sdl_renderer_, options_.vsync && options_.target != Target::offscreen ? 1 : 0);
   if (full && options_.hide_cursor) SDL_ShowCursor(SDL_DISABLE);
+  if (options_.target == Target::offscreen) return true;
   if (!update_output_size() && !canvas_) {
     set_error(error, sdl_error("window canvas"));
     return false;
@@ -91,6 +135,8 @@ bool Renderer::open_window(std::string* error) {
 }
 
 Renderer::~Renderer() {
+  gpu_.reset();  // its textures go before the renderer
+  if (target_) SDL_DestroyTexture(target_);
   if (texture_) SDL_DestroyTexture(texture_);
   if (sdl_renderer_) SDL_DestroyRenderer(sdl_renderer_);
   if (window_) SDL_DestroyWindow(window_);
@@ -101,13 +147,15 @@ Renderer::~Renderer() {
 
 bool Renderer::make_texture() {
   if (texture_) SDL_DestroyTexture(texture_);
+  texture_ = nullptr;
+  if (options_.backend != Backend::cpu) return true;  // the GPU path draws straight to the window
   texture_ = SDL_CreateTexture(sdl_renderer_, SDL_PIXELFORMAT_ARGB8888, SDL_TEXTUREACCESS_STREAMING,
                                canvas_->width(), canvas_->height());
   return texture_ != nullptr;
 }
 
 bool Renderer::update_output_size() {
-  if (!sdl_renderer_) return false;
+  if (!sdl_renderer_ || options_.target == Target::offscreen) return false;
   int w = 0, h = 0;
   if (SDL_GetRendererOutputSize(sdl_renderer_, &w, &h) != 0 || w <= 0 || h <= 0) return false;
   if (canvas_ && canvas_->width() == w && canvas_->height() == h) return false;
@@ -125,7 +173,7 @@ bool Renderer::resize(int width, int height) {
     if (!next) return false;
     canvas_ = std::move(next);
     options_.width = width, options_.height = height;
-    return true;
+    return !gpu_ || make_target();
   }
   if (options_.target == Target::fullscreen) return false;  // the display decides
   SDL_SetWindowSize(window_, width, height);
@@ -136,21 +184,36 @@ bool Renderer::resize(int width, int height) {
 void Renderer::draw(const FanSnapshot& fan, const Overlay* overlay) {
   if (options_.target != Target::offscreen) update_output_size();
   if (!canvas_) return;
-  paint_fan(*canvas_, *text_, options_.style, fan);
+  list_->build(fan, options_.style);
+  if (gpu_) {
+    if (target_) SDL_SetRenderTarget(sdl_renderer_, target_);
+    gpu_->draw(*list_, overlay, options_.style, canvas_->width(), canvas_->height());
+    stale_ = true;
+    return;
+  }
+  paint_fan(*canvas_, *text_, options_.style, *list_);
   if (overlay) paint_overlay(*canvas_, *text_, options_.style, *overlay);
 }
 
 bool Renderer::present() {
-  if (options_.target == Target::offscreen) return true;
-  if (!canvas_ || !texture_) return false;
-  const SDL_Surface* s = canvas_->surface();
-  if (SDL_UpdateTexture(texture_, nullptr, s->pixels, s->pitch) != 0) return false;
-  SDL_RenderCopy(sdl_renderer_, texture_, nullptr, nullptr);
+  if (options_.target == Target::offscreen) {
+    ++presented_;
+    return true;
+  }
+  if (!canvas_) return false;
+  if (!gpu_) {
+    if (!texture_) return false;
+    const SDL_Surface* s = canvas_->surface();
+    if (SDL_UpdateTexture(texture_, nullptr, s->pixels, s->pitch) != 0) return false;
+    SDL_RenderCopy(sdl_renderer_, texture_, nullptr, nullptr);
+  }
   SDL_RenderPresent(sdl_renderer_);
+  ++presented_;
   return true;
 }
 
 bool Renderer::save_png(const std::string& path, std::string* error) const {
+  read_back();
   if (!canvas_) {
     set_error(error, path + ": nothing drawn");
     return false;
@@ -164,6 +227,7 @@ bool Renderer::save_png(const std::string& path, std::string* error) const {
 
 Rgba Renderer::read_pixel(int x, int y) const {
   if (!canvas_ || x < 0 || y < 0 || x >= canvas_->width() || y >= canvas_->height()) return {};
+  read_back();
   const std::uint32_t p = canvas_->row(y)[x];
   return {static_cast<std::uint8_t>(p >> 16), static_cast<std::uint8_t>(p >> 8),
           static_cast<std::uint8_t>(p), static_cast<std::uint8_t>(p >> 24)};
@@ -184,6 +248,9 @@ const std::string& Renderer::font_path() const {
   static const std::string none;
   return text_->available() ? text_->files().regular : none;
 }
-const SDL_Surface* Renderer::surface() const { return canvas_ ? canvas_->surface() : nullptr; }
+const SDL_Surface* Renderer::surface() const {
+  read_back();
+  return canvas_ ? canvas_->surface() : nullptr;
+}
 
 }  // namespace fandeck

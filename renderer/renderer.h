@@ -1,8 +1,14 @@
 // Renderer: draws a FanSnapshot (and optionally the debug overlay) for one
-// target. Every target rasterises on the CPU into the same ARGB8888 canvas, so
-// a window, the kiosk screen, a screenshot and a test see identical pixels;
-// window targets then upload the canvas to a streaming texture and present it
-// with vsync.
+// target, on one of two paths:
+//   cpu  rasterises into an ARGB8888 canvas (deterministic, needs no display
+//        or GPU: the reference); window targets upload it as a streaming
+//        texture each frame.
+//   gpu  an accelerated SDL_Renderer (opengl / opengles2) composites cached
+//        layers (renderer/gpu_painter.h); offscreen it draws into a target
+//        texture, read back only for save_png / read_pixel / surface.
+// `automatic` tries the GPU and falls back to the CPU, saying why in
+// fallback_reason(). Both paths draw the same picture within a small
+// tolerance (tests/renderer/test_same_picture.cpp).
 //
 // Draw order (renderer/fan_painter.h): blades in snapshot order, blades[0]
 // lowest, each blade's sub-blades beneath it; the cover on top of them all;
@@ -12,8 +18,10 @@
 // DPI window the canvas has the drawable's size, which can differ from the
 // window's size in SDL coordinates: map mouse positions with pixel_density().
 //
-// SDL use: the offscreen target initialises no SDL subsystem at all (it needs
-// no display, GPU or video driver); window targets initialise SDL_INIT_VIDEO
+// SDL use: the CPU offscreen target initialises no SDL subsystem at all (it
+// needs no display, GPU or video driver); the GPU offscreen target opens a
+// hidden window for its context (SDL_VIDEODRIVER=offscreen needs no display);
+// window targets initialise SDL_INIT_VIDEO
 // (reference counted, released on destruction). The renderer never polls
 // events: the daemon owns the event loop and, on SDL_WINDOWEVENT_SIZE_CHANGED
 // for window_id(), calls update_output_size() and re-lays out the fan.
@@ -37,6 +45,8 @@ struct SDL_Window;
 namespace fandeck {
 
 class Canvas;
+class DrawList;
+class GpuPainter;
 class TextCache;
 
 enum class Target {
@@ -45,7 +55,14 @@ enum class Target {
   fullscreen,  // kiosk: SDL_WINDOW_FULLSCREEN_DESKTOP on the driver SDL picks (KMSDRM, Wayland, X11)
 };
 
+enum class Backend { cpu, gpu, automatic };
+
+// "cpu", "gpu", "auto" (as on the command line and in [display] renderer).
+const char* backend_name(Backend b);
+bool parse_backend(const std::string& s, Backend& out);
+
 struct RendererOptions {
+  Backend backend = Backend::cpu;  // the library's default is the reference; the daemon's is automatic
   Target target = Target::offscreen;
   int width = 1280;          // offscreen canvas / initial window size; fullscreen uses the display's mode
   int height = 800;
@@ -79,6 +96,10 @@ class Renderer {
   // Show the last drawn frame (window targets; waits for vsync when enabled).
   // Offscreen: nothing to do, returns true.
   bool present();
+  // Wait until the GPU has finished the frame (benchmarks: counts the GPU's
+  // work); nothing to do on the CPU path.
+  void finish();
+  std::uint64_t frames_presented() const { return presented_; }
 
   bool save_png(const std::string& path, std::string* error = nullptr) const;
   Rgba read_pixel(int x, int y) const;  // {0,0,0,0} outside the canvas
@@ -98,19 +119,32 @@ class Renderer {
   const std::string& font_path() const;  // the font in use; empty when labels are off
   const SDL_Surface* surface() const;    // the canvas, ARGB8888
   Style& style() { return options_.style; }
+  Backend backend() const { return gpu_ ? Backend::gpu : Backend::cpu; }  // the path in use
+  const std::string& device_name() const { return device_; }  // "cpu", or SDL's renderer, e.g. "opengl"
+  const std::string& fallback_reason() const { return fallback_; }  // automatic: why the GPU did not start
 
  private:
   explicit Renderer(const RendererOptions& options);
   bool open_window(std::string* error);
   bool make_texture();
+  bool open_gpu(std::string* error);
+  bool make_target();
+  void read_back() const;
 
   RendererOptions options_;
-  std::unique_ptr<Canvas> canvas_;
+  mutable std::unique_ptr<Canvas> canvas_;  // GPU: the read-back copy, filled on demand
   std::unique_ptr<TextCache> text_;
   SDL_Window* window_ = nullptr;
   SDL_Renderer* sdl_renderer_ = nullptr;
   SDL_Texture* texture_ = nullptr;
   bool video_ = false;
+  std::unique_ptr<DrawList> list_;
+  std::unique_ptr<GpuPainter> gpu_;
+  SDL_Texture* target_ = nullptr;  // GPU offscreen: what is drawn into
+  mutable bool stale_ = false;     // GPU: canvas_ lags the last frame
+  void (*gl_finish_)() = nullptr;
+  std::uint64_t presented_ = 0;
+  std::string device_ = "cpu", fallback_;
 };
 
 }  // namespace fandeck

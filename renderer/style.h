@@ -43,6 +43,8 @@ struct Style {
 
   Colour rivet{0xcf, 0xd3, 0xd9};      // drawn at the pivot of attached blades
   Colour touch{0xff, 0xc4, 0x3a};      // overlay touch points
+
+  friend bool operator==(const Style&, const Style&) = default;  // the GPU path's caches follow it
 };
 
 }  // namespace fandeck

@@ -1,4 +1,4 @@
-# bench-render: CPU cost of drawing one 1920x1080 frame of a 12x8 fan.
+# bench-render: the cost of one frame of a 12x8 fan, CPU and GPU paths, 1080p and 4K.
 find_package(nlohmann_json 3 REQUIRED)
 add_executable(bench-render bench_render.cpp)
 target_include_directories(bench-render PRIVATE ${PROJECT_SOURCE_DIR})

@@ -1,10 +1,15 @@
-// bench-render [--frames N] [--sample PNG]: draws a 1920x1080 offscreen frame of
-// a 12-blade fan whose blades each carry 8 sub-blades (one blade bloomed, the
-// others' children hidden beneath them), with and without the debug overlay;
-// the same fan with no children; and the worst case with all 96 sub-blades
-// bloomed and visible. Prints per-frame times (ms) as one JSON object.
-// --sample also writes a picture of a plausible open fan (12 blades over 120
-// degrees, one bloomed, cover on top) at 1280x800.
+// bench-render [--frames N] [--renderer cpu|gpu|auto] [--sample PNG]: the cost
+// of one frame of a 12-blade fan whose blades each carry 8 sub-blades (one
+// bloomed, the others' children beneath them: "fan") and of the worst case,
+// all 96 sub-blades bloomed ("bloomed"), at 1920x1080 and 3840x2160, on the
+// CPU rasteriser and the GPU path. GPU figures include the GPU's work: every
+// frame ends with glFinish. Headless: SDL_VIDEODRIVER defaults to offscreen
+// (Mesa's llvmpipe where there is no GPU). Prints one JSON object:
+//   {"results":[{"renderer","size","scene","ms_mean","ms_p50","ms_p99",
+//                "cpu_submit_ms_mean","overlay_ms_mean"}...], "frames", "font", "gpu_device"}
+// --sample also writes a picture of a plausible open fan at 1280x800.
+#include <stdlib.h>
+
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -23,14 +28,19 @@ namespace {
 
 struct Stats {
   double mean_ms, p50_ms, p99_ms;
+  double submit_ms;  // of which our own CPU work: draw() before the GPU finishes
 };
 
 Stats measure(Renderer& r, const FanSnapshot& fan, const Overlay* overlay, int frames) {
   std::vector<double> ms;
-  r.draw(fan, overlay);  // warm the label cache, as in steady state
+  double submit = 0;
+  r.draw(fan, overlay);  // warm the caches, as in steady state
+  r.finish();
   for (int i = 0; i < frames; ++i) {
     const auto t0 = std::chrono::steady_clock::now();
     r.draw(fan, overlay);
+    submit += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    r.finish();
     const auto t1 = std::chrono::steady_clock::now();
     ms.push_back(std::chrono::duration<double, std::milli>(t1 - t0).count());
   }
@@ -38,53 +48,73 @@ Stats measure(Renderer& r, const FanSnapshot& fan, const Overlay* overlay, int f
   double sum = 0;
   for (double v : ms) sum += v;
   auto at = [&](double q) { return ms[std::min(ms.size() - 1, static_cast<std::size_t>(q * ms.size()))]; };
-  return {sum / ms.size(), at(0.5), at(0.99)};
+  return {sum / ms.size(), at(0.5), at(0.99), submit / ms.size()};
+}
+
+// One renderer, one size: both scenes. False when the renderer cannot start.
+bool bench_size(Backend backend, int w, int h, int frames, nlohmann::json& results, nlohmann::json& out) {
+  RendererOptions opt;
+  opt.backend = backend;
+  opt.width = w, opt.height = h;
+  std::string error;
+  auto r = Renderer::create(opt, &error);
+  if (!r) {
+    out["gpu_skipped"] = error;
+    return false;
+  }
+  out["font"] = r->font_path();
+  if (r->backend() == Backend::gpu) out["gpu_device"] = r->device_name();
+  const FanSnapshot fan = sample::open_fan(w, h, 12, 8, 120, 5);
+  const FanSnapshot bloomed = sample::open_fan(w, h, 12, 8, 120, sample::kAllBloomed);
+  Overlay overlay;
+  overlay.touches = {{1, {w * 0.47f, h * 0.46f}}, {2, {w * 0.57f, h * 0.57f}}};
+  overlay.gesture = "drag";
+  overlay.fps = 60, overlay.latency_ms = 7.5;
+  const std::string size = std::to_string(w) + "x" + std::to_string(h);
+  for (const auto* scene : {"fan", "bloomed"}) {
+    const FanSnapshot& f = std::strcmp(scene, "fan") == 0 ? fan : bloomed;
+    const Stats s = measure(*r, f, nullptr, frames);
+    const Stats o = measure(*r, f, &overlay, std::max(1, frames / 4));
+    results.push_back({{"renderer", backend_name(r->backend())}, {"size", size}, {"scene", scene},
+                       {"ms_mean", s.mean_ms}, {"ms_p50", s.p50_ms}, {"ms_p99", s.p99_ms}, {"cpu_submit_ms_mean", s.submit_ms},
+                       {"overlay_ms_mean", o.mean_ms}});
+  }
+  return true;
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
   int frames = 60;
-  std::string sample;
+  std::string sample, only;
   for (int i = 1; i < argc; ++i) {
     if (!std::strcmp(argv[i], "--frames") && i + 1 < argc) frames = std::max(1, std::atoi(argv[++i]));
     else if (!std::strcmp(argv[i], "--sample") && i + 1 < argc) sample = argv[++i];
+    else if (!std::strcmp(argv[i], "--renderer") && i + 1 < argc) only = argv[++i];
     else {
-      std::fprintf(stderr, "usage: bench-render [--frames N] [--sample PNG]\n");
+      std::fprintf(stderr, "usage: bench-render [--frames N] [--renderer cpu|gpu|auto] [--sample PNG]\n");
       return 2;
     }
   }
-  std::string error;
-  RendererOptions opt;
-  opt.width = 1920, opt.height = 1080;
-  auto r = Renderer::create(opt, &error);
-  if (!r) {
-    std::fprintf(stderr, "bench-render: %s\n", error.c_str());
-    return 1;
+  Backend which = Backend::automatic;
+  if (!only.empty() && !parse_backend(only, which)) {
+    std::fprintf(stderr, "bench-render: --renderer: expected cpu, gpu or auto, got '%s'\n", only.c_str());
+    return 2;
   }
-  const FanSnapshot full = sample::open_fan(1920, 1080, 12, 8, 120, 5);
-  const FanSnapshot worst = sample::open_fan(1920, 1080, 12, 8, 120, sample::kAllBloomed);
-  const FanSnapshot plain = sample::open_fan(1920, 1080, 12, 0, 120);
-  Overlay overlay;
-  overlay.touches = {{1, {900, 500}}, {2, {1100, 620}}};
-  overlay.gesture = "drag";
-  overlay.fps = 60, overlay.latency_ms = 7.5;
-
-  const Stats a = measure(*r, full, nullptr, frames);
-  const Stats b = measure(*r, full, &overlay, frames);
-  const Stats c = measure(*r, plain, nullptr, frames);
-  const Stats d = measure(*r, worst, nullptr, frames);
-  nlohmann::json out{{"size", "1920x1080"},
-                     {"frames", frames},
-                     {"font", r->font_path()},
-                     {"fan_12x8_ms_mean", a.mean_ms}, {"fan_12x8_ms_p50", a.p50_ms}, {"fan_12x8_ms_p99", a.p99_ms},
-                     {"fan_12x8_overlay_ms_mean", b.mean_ms},
-                     {"fan_12_no_children_ms_mean", c.mean_ms},
-                     {"fan_12x8_all_bloomed_ms_mean", d.mean_ms}, {"fan_12x8_all_bloomed_ms_p99", d.p99_ms}};
+  setenv("SDL_VIDEODRIVER", "offscreen", 0);  // headless unless told otherwise
+  nlohmann::json out{{"frames", frames}}, results = nlohmann::json::array();
+  const std::pair<int, int> sizes[2] = {{1920, 1080}, {3840, 2160}};
+  for (Backend b : {Backend::cpu, Backend::gpu}) {
+    if (which != Backend::automatic && which != b) continue;
+    for (auto [w, h] : sizes)
+      if (!bench_size(b, w, h, frames, results, out)) break;
+  }
+  out["results"] = results;
 
   if (!sample.empty()) {
     RendererOptions so;
     so.width = 1280, so.height = 800;
+    std::string error;
     auto s = Renderer::create(so, &error);
     if (!s) {
       std::fprintf(stderr, "bench-render: %s\n", error.c_str());

@@ -1,0 +1,55 @@
+// The Renderer's GPU path: context, offscreen target, read-back and finish.
+#include <SDL.h>
+
+#include "renderer/canvas.h"
+#include "renderer/gpu_painter.h"
+#include "renderer/renderer.h"
+
+namespace fandeck {
+
+bool Renderer::open_gpu(std::string* error) {
+  if (!open_window(error)) return false;
+  SDL_RendererInfo info{};
+  if (SDL_GetRendererInfo(sdl_renderer_, &info) != 0) {
+    if (error) *error = std::string("SDL renderer info: ") + SDL_GetError();
+    return false;
+  }
+  device_ = info.name ? info.name : "?";
+  if (!(info.flags & SDL_RENDERER_ACCELERATED) || device_ == "software") {
+    if (error) *error = "no accelerated SDL renderer (SDL gave " + device_ + ")";
+    return false;
+  }
+  if (options_.target == Target::offscreen) {
+    canvas_ = Canvas::create(options_.width, options_.height);
+    if (!canvas_ || !make_target()) {
+      if (error) *error = "offscreen target " + std::to_string(options_.width) + "x" +
+                          std::to_string(options_.height) + ": " + SDL_GetError();
+      return false;
+    }
+  }
+  gl_finish_ = reinterpret_cast<void (*)()>(SDL_GL_GetProcAddress("glFinish"));
+  gpu_ = std::make_unique<GpuPainter>(sdl_renderer_, *text_);
+  return true;
+}
+
+bool Renderer::make_target() {
+  if (target_) SDL_DestroyTexture(target_);
+  target_ = SDL_CreateTexture(sdl_renderer_, SDL_PIXELFORMAT_ARGB8888, SDL_TEXTUREACCESS_TARGET, canvas_->width(),
+                              canvas_->height());
+  return target_ != nullptr;
+}
+
+void Renderer::read_back() const {
+  if (!gpu_ || !stale_ || !canvas_) return;
+  SDL_Surface* s = canvas_->surface();
+  SDL_RenderReadPixels(sdl_renderer_, nullptr, SDL_PIXELFORMAT_ARGB8888, s->pixels, s->pitch);
+  stale_ = false;
+}
+
+void Renderer::finish() {
+  if (!gpu_) return;
+  SDL_RenderFlush(sdl_renderer_);
+  if (gl_finish_) gl_finish_();
+}
+
+}  // namespace fandeck

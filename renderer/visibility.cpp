@@ -1,0 +1,108 @@
+#include "renderer/visibility.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace fandeck {
+
+namespace {
+
+// The part of `p` where dot(a, x) <= c.
+Convex clip(const Convex& p, glm::vec2 a, float c) {
+  Convex out;
+  for (int i = 0; i < p.n; ++i) {
+    const glm::vec2 s = p.v[i], e = p.v[(i + 1) % p.n];
+    const float ds = a.x * s.x + a.y * s.y - c, de = a.x * e.x + a.y * e.y - c;
+    if (ds <= 0 && out.n < Convex::kMax) out.v[out.n++] = s;
+    if ((ds < 0 && de > 0) || (ds > 0 && de < 0)) {
+      const float t = ds / (ds - de);
+      if (out.n < Convex::kMax) out.v[out.n++] = s + (e - s) * t;
+    }
+  }
+  out.finish();
+  return out;
+}
+
+bool disjoint(const Convex& a, const Convex& b) {
+  return a.hi.x <= b.lo.x || b.hi.x <= a.lo.x || a.hi.y <= b.lo.y || b.hi.y <= a.lo.y;
+}
+
+// Local (u along the axis, v along the normal) to world.
+struct Frame {
+  glm::vec2 o, axis, normal;
+  glm::vec2 operator()(float u, float v) const { return o + axis * u + normal * v; }
+};
+
+}  // namespace
+
+void Convex::finish() {
+  if (n == 0) return;
+  lo = hi = v[0];
+  for (int i = 1; i < n; ++i) lo = glm::min(lo, v[i]), hi = glm::max(hi, v[i]);
+  // Slivers thinner than a hundredth of a pixel shade nothing.
+  if (hi.x - lo.x < 0.01f || hi.y - lo.y < 0.01f) n = 0;
+}
+
+Convex outer_polygon(const BladeShape& s, float reach, glm::vec2 by) {
+  const float len = std::max(s.length() - s.radius(), 0.0f), half = s.tip_width() / 2 - s.radius();
+  const Frame f{s.pivot() + by, s.axis(), s.normal()};
+  // The box in local coordinates, then the two tapered sides pushed out by reach.
+  Convex p;
+  p.n = 4;
+  p.v = {glm::vec2{-reach, -(half + reach)}, {len + reach, -(half + reach)}, {len + reach, half + reach},
+         {-reach, half + reach}};
+  const float side = std::sqrt(len * len + half * half);
+  p.finish();
+  p = clip(p, {-half, len}, reach * side);
+  p = clip(p, {-half, -len}, reach * side);
+  for (int i = 0; i < p.n; ++i) p.v[i] = f(p.v[i].x, p.v[i].y);
+  p.finish();
+  return p;
+}
+
+Convex inner_polygon(const BladeShape& s, float depth) {
+  const float rho = s.radius() - depth;
+  Convex p;
+  if (rho <= 0) return p;
+  const float len = std::max(s.length() - s.radius(), 0.0f), half = s.tip_width() / 2 - s.radius();
+  const float side = std::max(std::sqrt(len * len + half * half), 1e-6f);
+  const glm::vec2 na{-half / side, len / side}, nb{-half / side, -len / side};
+  const glm::vec2 p0{0, 0}, p1{len, half}, p2{len, -half};
+  // Points on the boundary of the triangle dilated by rho, in order: their
+  // hull lies inside that shape, which lies `depth` inside the outline.
+  const glm::vec2 pts[7] = {glm::vec2{-rho, 0}, p0 + nb * rho, p2 + nb * rho, p2 + glm::vec2{rho, 0},
+                            p1 + glm::vec2{rho, 0}, p1 + na * rho, p0 + na * rho};
+  const Frame f{s.pivot(), s.axis(), s.normal()};
+  p.n = 7;
+  for (int i = 0; i < 7; ++i) p.v[i] = f(pts[i].x, pts[i].y);
+  p.finish();
+  return p;
+}
+
+void subtract(std::vector<Convex>& pieces, const Convex& q, std::vector<Convex>& scratch, std::size_t limit) {
+  if (q.empty()) return;
+  scratch.clear();
+  for (const Convex& p : pieces) {
+    if (disjoint(p, q) || scratch.size() + q.n > limit) {
+      scratch.push_back(p);
+      continue;
+    }
+    // Walk q's edges (counter-clockwise or not: the sign is taken from its centre).
+    glm::vec2 centre{0, 0};
+    for (int i = 0; i < q.n; ++i) centre += q.v[i];
+    centre /= static_cast<float>(q.n);
+    Convex rest = p;
+    for (int i = 0; i < q.n && !rest.empty(); ++i) {
+      const glm::vec2 s = q.v[i], e = q.v[(i + 1) % q.n];
+      glm::vec2 a{e.y - s.y, s.x - e.x};  // an edge normal
+      float c = a.x * s.x + a.y * s.y;
+      if (a.x * centre.x + a.y * centre.y > c) a = -a, c = -c;  // q lies where dot(a, x) <= c
+      Convex outside = clip(rest, -a, -c);
+      if (!outside.empty()) scratch.push_back(outside);
+      rest = clip(rest, a, c);
+    }
+  }
+  pieces.swap(scratch);
+}
+
+}  // namespace fandeck

@@ -1,0 +1,39 @@
+// Visibility: which parts of a layer a frame can see. Each shape is a convex
+// polygon; what later opaque shapes cover exactly (their bodies at least a
+// pixel inside the edge) is cut away, so the GPU shades each covered pixel
+// once instead of once per layer (fill rate is what a software GL such as
+// llvmpipe runs out of). Pieces stay convex: P minus convex Q is at most one
+// piece per edge of Q.
+#pragma once
+
+#include <array>
+#include <vector>
+
+#include <glm/vec2.hpp>
+
+#include "renderer/blade_shape.h"
+
+namespace fandeck {
+
+struct Convex {
+  static constexpr int kMax = 16;
+  std::array<glm::vec2, kMax> v;
+  int n = 0;
+  glm::vec2 lo{0, 0}, hi{0, 0};  // bounding box, kept by finish()
+  bool empty() const { return n < 3; }
+  void finish();
+};
+
+// Every pixel within `reach` of the inner triangle (reach = radius: the shape
+// itself; more for its edge or shadow), moved by `by`.
+Convex outer_polygon(const BladeShape& s, float reach, glm::vec2 by = {0, 0});
+// Wholly inside the shape, at least `depth` px inside its edge; empty when the
+// shape is thinner than that.
+Convex inner_polygon(const BladeShape& s, float depth);
+
+// Cuts `q` out of every piece (pieces wholly inside it go). `scratch` is
+// reused; `limit` caps the pieces (beyond it a piece is kept whole: drawing
+// too much is only slower).
+void subtract(std::vector<Convex>& pieces, const Convex& q, std::vector<Convex>& scratch, std::size_t limit = 64);
+
+}  // namespace fandeck
