@@ -11,10 +11,12 @@
 namespace fandeck {
 
 // --- grip: one reusable Grab slot per finger -------------------------------
-// The paper's super strength: a per-iteration lerp of 0.95 solved where the
-// slot sits (create it after the body's own constraints, so it has the last
-// word while they still act).
-inline Stiffness grip_strength() { return Stiffness::lerp(0.95f); }
+// The paper's super strength, rate-invariant: an XPBD spring so stiff
+// (250 Hz, critically damped; rigid where a step cannot show that) that the
+// gripped point trails a finger at 500 px/s by under a pixel at any step rate
+// and iteration count, solved where the slot sits (create it after the
+// body's own constraints, so it has the last word while they still act).
+inline Stiffness grip_strength() { return Stiffness::spring(250, 1); }
 
 ConstraintId add_grip(World& w, Stiffness s = grip_strength(), int condition = -1);
 // Grip segment a->b (a pivot and a tip; a == b for a single particle) at the

@@ -32,12 +32,6 @@ Stiffness Stiffness::settle(float seconds, float fraction) {
   return spring(static_cast<float>(omega / (2 * kPi)), 1.0f);
 }
 
-Stiffness Stiffness::strength(float s) {
-  if (!finite(s) || s <= 0) return spring(0);
-  if (s >= 0.999f) return rigid();
-  return settle(1.0f / 60.0f, s);
-}
-
 Stiffness Stiffness::lerp(float k) {
   Stiffness s;
   s.mode = Mode::lerp;

@@ -26,9 +26,6 @@ struct Stiffness {
   static Stiffness spring(float hz, float zeta = 1.0f);
   // Critically damped: covers `fraction` of the way to the goal in `seconds`.
   static Stiffness settle(float seconds, float fraction = 0.9f);
-  // The paper's strength in [0, 1], read as "the share of the error removed
-  // in one 1/60 s frame"; 1 is rigid, 0 does nothing. Rate-invariant.
-  static Stiffness strength(float s);
   // The paper's raw per-iteration lerp (NOT rate-invariant).
   static Stiffness lerp(float k);
 

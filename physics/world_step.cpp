@@ -184,7 +184,10 @@ void World::substep_once(std::int64_t n) {
   evaluate_conditions();
   if (adj_dirty_) rebuild_adjacency();
   if (sleepers_ > 0 && awake_free_ > 0) propagate_wake();
-  for (int it = 0; it < config_.iterations; ++it) solve(n, it == 0, (it & 1) != 0);
+  // Sweep parity runs on across substeps, so one sweep per substep still
+  // alternates direction.
+  const std::int64_t sweeps = n * config_.iterations;
+  for (int it = 0; it < config_.iterations; ++it) solve(n, it == 0, ((sweeps + it) & 1) != 0);
   sanitize(static_cast<float>(h));
 }
 

@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "physics/angle.h"
 #include "physics/constraint.h"
@@ -38,6 +39,7 @@ struct AngleRange {
   float cos_mid = 1, sin_mid = 0, sin2_half = 0;
   float cos_lo = 1, sin_lo = 0, cos_hi = 1, sin_hi = 0;
   bool wide = false;  // half-width > 90 degrees (test the complement cone)
+  float at_scalar = 0;  // the scalar value the derived fields are for (NaN: none yet)
   ConstraintHead head{};  // last, so designated initialisers can skip it
 };
 
@@ -50,19 +52,38 @@ inline const char* check(const AngleRange& c, const Extent& e) {
   return nullptr;
 }
 
-inline void prepare(AngleRange& c) {
-  if (c.hi < c.lo) std::swap(c.lo, c.hi);
-  const float mid = 0.5f * (c.lo + c.hi);
-  const float half = std::min(0.5f * (c.hi - c.lo), kPi);
+// The directions of the range [lo, hi] for the products-only test.
+inline void derive(AngleRange& c, float lo, float hi) {
+  const float mid = 0.5f * (lo + hi);
+  const float half = std::min(0.5f * (hi - lo), kPi);
   c.cos_mid = std::cos(mid);
   c.sin_mid = std::sin(mid);
   c.wide = half > 0.5f * kPi;
   const float sh = std::sin(c.wide ? kPi - half : half);
   c.sin2_half = sh * sh;
-  c.cos_lo = std::cos(c.lo);
-  c.sin_lo = std::sin(c.lo);
-  c.cos_hi = std::cos(c.hi);
-  c.sin_hi = std::sin(c.hi);
+  c.cos_lo = std::cos(lo);
+  c.sin_lo = std::sin(lo);
+  c.cos_hi = std::cos(hi);
+  c.sin_hi = std::sin(hi);
+}
+
+inline void prepare(AngleRange& c) {
+  if (c.scalar < 0) {
+    if (c.hi < c.lo) std::swap(c.lo, c.hi);
+    derive(c, c.lo, c.hi);
+  } else {
+    c.at_scalar = std::numeric_limits<float>::quiet_NaN();  // derived when first solved
+  }
+}
+
+// A range scaled by a scalar is re-derived only when the scalar has moved
+// (rarely while a finger leafs: the open state rests).
+inline void follow_scalar(AngleRange& c, float sv) {
+  if (sv == c.at_scalar) return;
+  const float lo = c.lo + c.lo_per_scalar * sv;
+  const float hi = std::max(lo, c.hi + c.hi_per_scalar * sv);
+  derive(c, lo, hi);
+  c.at_scalar = sv;
 }
 
 template <class V>
@@ -72,8 +93,8 @@ void links(const AngleRange& c, const Extent&, V&& v) {
   if (c.scalar >= 0) v.scalar(c.scalar);
 }
 
-// The violation of a fixed range (no scalar), by products only; false inside.
-inline bool angle_error(const AngleRange& c, glm::vec2 u, glm::vec2 rv, float uu, float rr, float& C) {
+// The violation, by products only (no trigonometry); false inside.
+inline bool angle_error(const AngleRange& c, glm::vec2 u, glm::vec2 rv, float uu, float rr, float& C, bool& above) {
   const glm::vec2 rm{c.cos_mid * rv.x - c.sin_mid * rv.y, c.sin_mid * rv.x + c.cos_mid * rv.y};
   const float cs = rm.x * u.x + rm.y * u.y, sn = rm.x * u.y - rm.y * u.x;
   const float nn = uu * rr;
@@ -81,26 +102,12 @@ inline bool angle_error(const AngleRange& c, glm::vec2 u, glm::vec2 rv, float uu
   if (inside) return false;
   // Outside: measure from the nearer bound, where the pseudo-angle is
   // accurate (it is the sine of a small angle).
-  const bool above = sn > 0;
+  above = sn > 0;
   const float cb = above ? c.cos_hi : c.cos_lo, sb = above ? c.sin_hi : c.sin_lo;
   const glm::vec2 rb{cb * rv.x - sb * rv.y, sb * rv.x + cb * rv.y};
-  const float inv = 1 / std::sqrt(nn);
+  const float inv = 1 / std::sqrt(nn);  // nn > 0: both segments have length
   C = pseudo_angle((rb.x * u.y - rb.y * u.x) * inv, (rb.x * u.x + rb.y * u.y) * inv);
   return above ? C >= 0 : C <= 0;  // else rounding at the boundary
-}
-
-// The violation of a range scaled by a scalar, and d C / d scalar.
-inline bool scalar_error(const AngleRange& c, const Solve& s, glm::vec2 u, glm::vec2 rv, float& C, float& gs) {
-  const float th = std::atan2(cross(rv, u), rv.x * u.x + rv.y * u.y);
-  const float sv = s.s[c.scalar];
-  float lo = c.lo + c.lo_per_scalar * sv, hi = c.hi + c.hi_per_scalar * sv;
-  if (hi < lo) hi = lo;
-  const float half = std::min(0.5f * (hi - lo), kPi);
-  const float d = wrapped_difference(th, 0.5f * (lo + hi));
-  if (std::fabs(d) <= half) return false;
-  C = d > 0 ? d - half : d + half;
-  gs = d > 0 ? -c.hi_per_scalar : -c.lo_per_scalar;
-  return true;
 }
 
 inline void project(AngleRange& c, const Solve& s) {
@@ -111,15 +118,19 @@ inline void project(AngleRange& c, const Solve& s) {
   const glm::vec2 rv = c.r0 < 0 ? glm::vec2{1, 0} : x[c.r1] - x[c.r0];
   const float uu = u.x * u.x + u.y * u.y, rr = rv.x * rv.x + rv.y * rv.y;
   if (!(uu > 1e-12f) || !(rr > 1e-12f)) return;
-  float C = 0, gs = 0;
-  if (!(c.scalar < 0 ? angle_error(c, u, rv, uu, rr, C) : scalar_error(c, s, u, rv, C, gs))) return;
-  if (std::fabs(C) * std::sqrt(uu) <= s.slop) return;  // within slop at the tip
-  const glm::vec2 gu = perp(u) / uu;
-  const glm::vec2 gr = c.r0 < 0 ? glm::vec2{0, 0} : perp(rv) / rr;
+  if (c.scalar >= 0) follow_scalar(c, s.s[c.scalar]);
+  float C = 0;
+  bool above = false;
+  if (!angle_error(c, u, rv, uu, rr, C, above)) return;
+  const float gs = c.scalar < 0 ? 0 : (above ? -c.hi_per_scalar : -c.lo_per_scalar);  // d C / d scalar
+  if (C * C * uu <= s.slop * s.slop) return;  // within slop at the tip
+  const float iu = 1 / uu, ir = c.r0 < 0 ? 0.0f : 1 / rr;
+  const glm::vec2 gu = perp(u) * iu;
+  const glm::vec2 gr = perp(rv) * ir;
   float wp = c.hinged ? 0 : w[c.p], wq = w[c.q];
   float wr0 = c.r0 < 0 || c.hinged ? 0 : w[c.r0], wr1 = c.r0 < 0 ? 0 : w[c.r1];
   const float ws = c.scalar < 0 || !c.push_scalar ? 0 : s.sw[c.scalar];
-  const float Wu = (wp + wq) / uu, Wr = c.r0 < 0 ? 0 : (wr0 + wr1) / rr;
+  const float Wu = (wp + wq) * iu, Wr = (wr0 + wr1) * ir;
   float W = Wu + Wr + ws * gs * gs;
   // The side met first in this sweep holds, unless the other is far heavier
   // (a gripped blade): then mass decides.

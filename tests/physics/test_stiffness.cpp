@@ -7,6 +7,7 @@
 #include <glm/geometric.hpp>
 
 #include "physics/angle.h"
+#include "physics/magic.h"
 #include "physics/world.h"
 #include "rig.h"
 
@@ -136,23 +137,28 @@ TEST_CASE("the paper's per-iteration lerp is not rate-invariant (kept as an opti
   CHECK(slow.t90 > 1.5 * fast.t90);
 }
 
-TEST_CASE("strength in [0,1]: 1 is rigid, 0 does nothing, between is rate-invariant", "[stiffness]") {
-  CHECK(Stiffness::strength(1) == Stiffness::rigid());
-  const StiffnessCoeffs none = coefficients(Stiffness::strength(0), 1.0 / 120, 4);
-  CHECK(none.lerp);
-  CHECK(none.k == 0);
-  // strength(s) is a critically damped spring that covers share s in 1/60 s
-  // of continuous time; discrete rates agree on the motion.
-  std::vector<float> at;
-  for (int hz : {60, 240}) {
+TEST_CASE("the finger's super-strength grip trails by under a pixel at every rate and iteration count",
+          "[stiffness][magic]") {
+  for (Rate r : kRates) {
     WorldConfig c;
-    c.step_hz = hz;
+    c.step_hz = r.hz;
+    c.iterations = r.iterations;
     World w(c);
-    const int p = w.add_particle({0, 0}, 1);
-    w.add(PointGoal{.p = p, .goal = {100, 0}}, Stiffness::strength(0.5f));
-    for (int i = 0; i < hz / 10; ++i) w.step();  // 100 ms
-    at.push_back(w.x(p).x);
+    auto b = add_blade(w, {400, 400}, 0, 200, 0, 1);
+    auto n = add_blade(w, {400, 400}, deg(30), 200, 0, 1);  // a neighbour the grip pushes ahead
+    w.add(AngleRange{.p = n.pivot, .q = n.tip, .r0 = b.pivot, .r1 = b.tip, .lo = deg(10), .hi = deg(180)});
+    const ConstraintId g = add_grip(w);
+    REQUIRE(grip(w, g, b.pivot, b.tip, {550, 400}, {550, 400}));
+    double worst = 0;
+    const int steps = r.hz / 3;  // 1/3 s at 500 px/s round the pivot: 64 degrees
+    for (int i = 1; i <= steps; ++i) {
+      const glm::vec2 f = glm::vec2{400, 400} + 150.0f * unit_at(500.0f / 150 * i / r.hz);
+      move_grip(w, g, f);
+      w.step();
+      if (i * 20 > r.hz) worst = std::max(worst, static_cast<double>(glm::length(gripped_point(w, g) - f)));
+    }
+    INFO(r.hz << " Hz, " << r.iterations << " iterations: lag " << worst << " px");
+    CHECK(worst <= 1.0);
+    CHECK(wrapped_difference(blade_angle(w, n), blade_angle(w, b)) >= deg(9.5f));
   }
-  CHECK(at[0] == Approx(at[1]).margin(10));
-  CHECK(at[1] > 90);
 }
