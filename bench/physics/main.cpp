@@ -7,7 +7,9 @@
 // The finger sweeps an arc at 0.8 of a blade's length, at a steady 500 px/s,
 // +-15 degrees about its blade's rest angle. Alongside the time: the grab lag
 // (finger to grabbed point) and ordering violations of each rig (Box2D's rig
-// has no ordering; that is the point of the comparison).
+// has no ordering; that is the point of the comparison). `results` lets both
+// rigs sleep; `awake_results` disables sleeping in both
+// (b2World::SetAllowSleeping(false); WorldConfig::sleep = false).
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -64,7 +66,11 @@ struct OurRig {
   float min_delta = 0;
   Finger finger;
 
-  explicit OurRig(int blades) : n(blades) {
+  explicit OurRig(int blades, bool sleep = true) : w([sleep] {
+    WorldConfig c;
+    c.sleep = sleep;
+    return c;
+  }()), n(blades) {
     hub = w.add_particle(kHub, 0);
     for (int i = 0; i < n; ++i) tips.push_back(w.add_particle(kHub + kLength * unit_at(rest_angle(i, n)), 1));
     // Creation order groups each kind into one long run.
@@ -103,7 +109,8 @@ struct Box2dRig {
   b2Vec2 local_grab;
   Finger finger;
 
-  Box2dRig(int blades_n, float step) : n(blades_n), dt(step) {
+  Box2dRig(int blades_n, float step, bool sleep = true) : n(blades_n), dt(step) {
+    world.SetAllowSleeping(sleep);
     b2BodyDef hd;
     hd.position = m(kHub);
     hub = world.CreateBody(&hd);
@@ -225,6 +232,21 @@ int main() {
         {"box2d_min_gap_violations", q2.gap_violations},
         {"finite", qa.w.all_finite()},
     });
+  }
+  // Everything awake in both rigs: the cost while a whole fan moves.
+  for (int n : {10, 100, 1000, 10000}) {
+    const int steps = std::max(30, 1000000 / (n + 100));
+    double ours = 1e300, theirs = 1e300;
+    OurRig a(n, false);
+    Box2dRig b(n, dt, false);
+    a.step();
+    b.step();
+    for (int r = 0; r < 3; ++r) {
+      ours = std::min(ours, time_steps(a, steps));
+      theirs = std::min(theirs, time_steps(b, steps));
+    }
+    out["awake_results"].push_back(
+        {{"blades", n}, {"us_per_step", ours}, {"box2d_us_per_step", theirs}, {"ratio", ours / theirs}, {"timed_steps", steps}});
   }
   std::printf("%s\n", out.dump(1).c_str());
   return 0;
