@@ -53,6 +53,8 @@ void add_pipeline_commands(CLI::App& app, int* result) {
   r->add_option("--control", run_opt.control_path, "control socket path (overrides the configuration)");
   r->add_flag("--window", run_opt.window, "a development window instead of full screen");
   r->add_option("--exit-after-ms", run_opt.exit_after_ms, "stop by itself after this long (tests)");
+  const auto renderers = CLI::IsMember({"gpu", "cpu", "auto"});
+  r->add_option("--renderer", run_opt.renderer, "gpu, cpu or auto (default: [display] renderer, auto)")->check(renderers);
   r->callback([result] { *result = run(run_opt, std::cerr); });
 
   static ReplayOptions rp;
@@ -61,6 +63,7 @@ void add_pipeline_commands(CLI::App& app, int* result) {
   add_input_args(p, rp.input);
   p->add_option("--config", rp_config, "configuration file (catalogue, fan, gestures, calibration)");
   p->add_flag("--headless", rp.headless, "no window: render offscreen");
+  p->add_option("--renderer", rp.renderer, "gpu, cpu or auto (default: [display] renderer, auto)")->check(renderers);
   p->add_option("--size", rp_size, "screen size WxH in pixels (default 1920x1080)");
   auto* speed = p->add_option("--speed", rp.speed, "replay speed (1 = real time)");
   p->add_flag("--fast", rp.fast, "as fast as possible")->excludes(speed);
@@ -86,14 +89,17 @@ void add_pipeline_commands(CLI::App& app, int* result) {
 
   static std::string demo_out = "fandeck-demo";
   static bool demo_headless = false;
+  static std::string demo_renderer;
   auto* d = app.add_subcommand("demo", "Live with a touchscreen and a display; otherwise replay the bundled tour to PNGs");
   d->add_option("--out", demo_out, "where the headless tour writes its pictures (default ./fandeck-demo)");
   d->add_flag("--headless", demo_headless, "always the recorded tour, offscreen");
+  d->add_option("--renderer", demo_renderer, "gpu, cpu or auto (default auto: the GPU headless where it can)")->check(renderers);
   d->callback([result] {
     if (!demo_headless && display_available() && touchscreen_available()) {
       RunOptions live;
       live.window = true;
       live.control_path = "/tmp/fandeck-demo-control";
+      live.renderer = demo_renderer;
       *result = run(live, std::cerr);
       return;
     }
@@ -105,6 +111,7 @@ void add_pipeline_commands(CLI::App& app, int* result) {
       return;
     }
     tour.headless = tour.fast = tour.until_rest = true;
+    tour.renderer = demo_renderer;
     // The tour was recorded for 1920x1080 (the default); PNG encoding
     // dominates, so 5 frames a second keeps it to about half a minute.
     tour.fps = 5;

@@ -285,6 +285,9 @@ void read_display(Section& root, DisplaySettings& d) {
   }
   s.boolean("vsync", d.vsync);
   s.boolean("debug_overlay", d.debug_overlay);
+  if (s.string("renderer", d.renderer) && d.renderer != "gpu" && d.renderer != "cpu" && d.renderer != "auto")
+    throw Fault{s.line("renderer"), "display.renderer: expected \"gpu\", \"cpu\" or \"auto\", got \"" +
+                                        d.renderer.substr(0, 32) + "\""};
   s.finish();
 }
 

@@ -71,6 +71,7 @@ struct DisplaySettings {
   std::string driver;       // SDL video driver; empty lets SDL choose
   bool vsync = true;
   bool debug_overlay = false;
+  std::string renderer = "auto";  // "gpu", "cpu" or "auto" (GPU if it starts, else CPU)
   bool operator==(const DisplaySettings&) const = default;
 };
 

@@ -1,5 +1,7 @@
 #include "daemon/replay.h"
 
+#include <stdlib.h>
+
 #include <linux/input.h>
 
 #include <chrono>
@@ -50,12 +52,17 @@ int replay(const ReplayOptions& o, std::ostream& out, std::ostream& err) {
     ropt.width = o.width;
     ropt.height = o.height;
     ropt.title = "fandeck replay: " + o.input.path;
+    parse_backend(o.renderer.empty() ? o.config.display.renderer : o.renderer, ropt.backend);
+    // Headless on the GPU needs no display: SDL's offscreen driver (EGL).
+    if (o.headless && ropt.backend != Backend::cpu) setenv("SDL_VIDEODRIVER", "offscreen", 0);
     std::string why;
     renderer = Renderer::create(ropt, &why);
     if (!renderer) {
       err << "fandeck replay: cannot open the display: " << why << " (use --headless)\n";
       return exit_failure;
     }
+    if (ropt.backend == Backend::automatic && renderer->backend() == Backend::cpu)
+      err << "fandeck replay: " << describe_backend(*renderer) << '\n';
   }
   if (!o.frames_dir.empty()) {
     std::error_code ec;

@@ -18,6 +18,7 @@
 #include "daemon/gesture_json.h"
 #include "daemon/libinput_seat.h"
 #include "daemon/notify.h"
+#include "daemon/present_latency.h"
 #include "daemon/settings.h"
 #include "daemon/snapshot_json.h"
 #include "daemon/table.h"
@@ -40,12 +41,18 @@ constexpr std::int32_t mouse_finger = 1 << 30;  // the development mouse's conta
 // The control socket's commands, executed on the table.
 class Commands : public ControlHandler {
  public:
-  Commands(Table& table, Renderer& renderer, LiveConfig& config, std::ostream& log, bool& reload)
-      : table_(table), renderer_(renderer), config_(config), log_(log), reload_(reload) {}
+  Commands(Table& table, Renderer& renderer, LiveConfig& config, std::ostream& log, bool& reload,
+           const PresentLatency& latency)
+      : table_(table), renderer_(renderer), config_(config), log_(log), reload_(reload), latency_(latency) {}
 
   nlohmann::json handle(const ControlCommand& c) override {
     Fan& fan = table_.fan();
     const std::int64_t t = table_.fan_now_us();
+    if (c.verb == ControlCommand::Verb::state) {  // a question changes nothing: no frame for it
+      return {{"ok", true}, {"state", to_json(table_.snapshot())},
+              {"latency_ms", {{"p50", latency_.p50()}, {"p99", latency_.p99()}}},
+              {"frames_presented", renderer_.frames_presented()}};
+    }
     changed_ = true;
     table_.poke();
     const Part cover{Part::Kind::cover, -1, -1};
@@ -62,7 +69,7 @@ class Commands : public ControlHandler {
           return {{"ok", false}, {"error", "no blade " + std::to_string(c.id)}};
         if (!fan.reorient(c.id, t)) return {{"ok", false}, {"error", "cannot re-orient to blade " + std::to_string(c.id)}};
         break;
-      case ControlCommand::Verb::state: return {{"ok", true}, {"state", to_json(table_.snapshot())}};
+      case ControlCommand::Verb::state: break;  // answered above
       case ControlCommand::Verb::screenshot: {
         std::string why;
         renderer_.draw(table_.snapshot());
@@ -89,6 +96,7 @@ class Commands : public ControlHandler {
   LiveConfig& config_;
   std::ostream& log_;
   bool& reload_;
+  const PresentLatency& latency_;
 
  public:
   bool changed_ = false;  // a command acted on the fan: draw and step again
@@ -149,12 +157,14 @@ int run(const RunOptions& o, std::ostream& log) {
   ropt.width = cfg.display.width;
   ropt.height = cfg.display.height;
   ropt.vsync = cfg.display.vsync;
+  parse_backend(o.renderer.empty() ? cfg.display.renderer : o.renderer, ropt.backend);
   std::string why;
   auto renderer = Renderer::create(ropt, &why);
   if (!renderer) {
     log << "fandeck: cannot open the display: " << why << '\n';
     return exit_failure;
   }
+  log << "fandeck: " << describe_backend(*renderer) << '\n';
   Table table(table_options(cfg, renderer->width(), renderer->height()));
   bool overlay_on = cfg.display.debug_overlay;
 
@@ -170,7 +180,9 @@ int run(const RunOptions& o, std::ostream& log) {
       control->publish(to_json(g, {renderer->width(), renderer->height()}).dump(), monotonic_us() / 1000);
   };
   bool reload = false;
-  Commands commands(table, *renderer, config, log, reload);
+  PresentLatency latency;
+  std::int64_t oldest_input_us = 0;  // the oldest touch event not yet on screen
+  Commands commands(table, *renderer, config, log, reload, latency);
 
   std::unique_ptr<TouchSource> touch = open_touch(cfg.touch, log);
   bool said_waiting = false;
@@ -187,7 +199,7 @@ int run(const RunOptions& o, std::ostream& log) {
   const std::int64_t start_us = monotonic_us();
   bool dirty = true, quit = false, mouse_down = false;
   constexpr std::int64_t frame_us = 1'000'000 / 60;
-  std::int64_t last_draw_us = 0, last_input_us = 0;
+  std::int64_t last_draw_us = 0;
   double fps = 60;  // smoothed, for the overlay
   int reorient_next = 0;
   std::vector<TouchFrame> frames;
@@ -243,7 +255,8 @@ int run(const RunOptions& o, std::ostream& log) {
       for (const TouchFrame& f : frames) table.feed(f);
       if (!frames.empty()) {
         dirty = true;
-        last_input_us = frames.back().t_us;  // the kernel's stamp, on CLOCK_MONOTONIC
+        // The kernel's stamp, on CLOCK_MONOTONIC like monotonic_us().
+        if (!oldest_input_us) oldest_input_us = frames.front().t_us;
       }
     }
     control->handle_ready(fds, now / 1000, commands);
@@ -317,11 +330,13 @@ int run(const RunOptions& o, std::ostream& log) {
         const std::int64_t t = monotonic_us();
         if (last_draw_us > 0 && t > last_draw_us) fps = 0.9 * fps + 0.1 * (1e6 / static_cast<double>(t - last_draw_us));
         ov.fps = fps;
-        ov.latency_ms = last_input_us > 0 ? static_cast<double>(t - last_input_us) / 1000.0 : -1;
+        ov.latency_ms = latency.p50(), ov.latency_p99_ms = latency.p99();
       }
       renderer->draw(table.snapshot(), overlay_on ? &ov : nullptr);
       renderer->present();  // waits for vsync on a real display
       last_draw_us = monotonic_us();
+      if (oldest_input_us) latency.record(static_cast<double>(last_draw_us - oldest_input_us) / 1000.0);
+      oldest_input_us = 0;
       dirty = false;
     }
   }

@@ -19,6 +19,7 @@ struct RunOptions {
   std::string control_path;  // overrides the configured socket
   bool window = false;       // a development window even if the config says full screen
   int exit_after_ms = -1;    // stop by itself (tests, benchmarks); -1: run until SIGTERM
+  std::string renderer;      // "gpu", "cpu", "auto"; empty: [display] renderer
 };
 
 int run(const RunOptions& options, std::ostream& log);

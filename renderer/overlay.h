@@ -18,7 +18,8 @@ struct Overlay {
   std::vector<OverlayTouch> touches;
   std::string gesture;     // current gesture name; empty shows "-"
   double fps = -1;         // negative: unknown, shown as "-"
-  double latency_ms = -1;  // input-to-frame latency; negative: unknown
+  double latency_ms = -1;      // input-to-present latency, p50 (ms); negative: unknown
+  double latency_p99_ms = -1;  // and its p99; negative: not shown
 };
 
 }  // namespace fandeck

@@ -45,7 +45,8 @@ void paint_touch(Canvas& canvas, TextCache& text, const Style& style, const Over
 
 void paint_hud(Canvas& canvas, TextCache& text, const Overlay& o) {
   const std::string lines[3] = {"fps " + number(o.fps, "%.1f"),
-                                "latency " + number(o.latency_ms, "%.1f") + " ms",
+                                "latency " + number(o.latency_ms, "%.1f") +
+                                    (o.latency_p99_ms >= 0 ? " / p99 " + number(o.latency_p99_ms, "%.1f") : "") + " ms",
                                 "gesture " + (o.gesture.empty() ? std::string("-") : o.gesture)};
   const TextMask* masks[3];
   int width = 0;
@@ -69,7 +70,8 @@ void paint_hud(Canvas& canvas, TextCache& text, const Overlay& o) {
 }
 
 std::string hud_text(const Overlay& o) {
-  return number(o.fps, "%.1f") + "|" + number(o.latency_ms, "%.1f") + "|" + o.gesture;
+  return number(o.fps, "%.1f") + "|" + number(o.latency_ms, "%.1f") + "|" + number(o.latency_p99_ms, "%.1f") + "|" +
+         o.gesture;
 }
 
 void paint_overlay(Canvas& canvas, TextCache& text, const Style& style, const Overlay& overlay) {

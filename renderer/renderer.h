@@ -60,6 +60,9 @@ enum class Backend { cpu, gpu, automatic };
 // "cpu", "gpu", "auto" (as on the command line and in [display] renderer).
 const char* backend_name(Backend b);
 bool parse_backend(const std::string& s, Backend& out);
+// The line to log once about the path a renderer took ("renderer gpu (opengl)",
+// or "renderer cpu: the GPU did not start: why").
+std::string describe_backend(const class Renderer& r);
 
 struct RendererOptions {
   Backend backend = Backend::cpu;  // the library's default is the reference; the daemon's is automatic

@@ -7,6 +7,12 @@
 
 namespace fandeck {
 
+std::string describe_backend(const Renderer& r) {
+  if (r.backend() == Backend::gpu) return "renderer gpu (" + r.device_name() + ")";
+  if (!r.fallback_reason().empty()) return "renderer cpu: the GPU did not start: " + r.fallback_reason();
+  return "renderer cpu";
+}
+
 bool Renderer::open_gpu(std::string* error) {
   if (!open_window(error)) return false;
   SDL_RendererInfo info{};

@@ -3,7 +3,11 @@
 //   realtime_x_render_1080p the same, drawing every 1/60 s frame at 1920x1080
 //   frame_us_p50 / p99      from a frame's arrival to its picture being ready
 //                           (recognise, bind, step, draw), per input frame
-//   peak_rss_kb             of this process after both replays
+//   present_latency_ms_p50 / p99  the GPU path, headless (offscreen driver),
+//                           vsync off: from an input frame's arrival to its
+//                           frame presented and finished on the GPU
+//   present_renderer        the path that measured it ("cpu" if no GL context)
+//   peak_rss_kb             of this process after the replays
 //   idle_cpu_percent        `fandeck run` under SDL's offscreen driver, at
 //                           rest for 10 s, from /proc/PID/stat
 #include <signal.h>
@@ -22,6 +26,7 @@
 
 #include "daemon/config.h"
 #include "daemon/mt_decoder.h"
+#include "daemon/present_latency.h"
 #include "daemon/recording.h"
 #include "daemon/settings.h"
 #include "daemon/table.h"
@@ -54,6 +59,22 @@ double replay(const Recording& rec, const std::vector<TouchFrame>& frames, Rende
     if (r) r->draw(table.snapshot());
   }
   return seconds_since(start);
+}
+
+// As `fandeck run` presents: each input frame fed, the fan stepped to it,
+// drawn, presented, and the GPU waited for.
+void present_replay(const std::vector<TouchFrame>& frames, Renderer& r, PresentLatency& latency) {
+  Table table(table_options(default_config(), 1920, 1080));
+  table.advance_to(frames.front().t_us);
+  for (const TouchFrame& f : frames) {
+    const auto arrived = wall::now();
+    table.feed(f);
+    table.advance_to(f.t_us);
+    r.draw(table.snapshot());
+    r.present();
+    r.finish();
+    latency.record(seconds_since(arrived) * 1e3);
+  }
 }
 
 long cpu_ticks(pid_t pid) {
@@ -115,13 +136,23 @@ int main(int argc, char** argv) {
   std::vector<double> frame_us;
   const double render_s = replay(rec, frames, renderer.get(), &frame_us);
 
+  setenv("SDL_VIDEODRIVER", "offscreen", 0);
+  RendererOptions go = ro;
+  go.backend = Backend::automatic;
+  go.vsync = false;
+  auto gpu = Renderer::create(go);
+  PresentLatency latency;
+  if (gpu && !frames.empty()) present_replay(frames, *gpu, latency);
+
   rusage ru{};
   getrusage(RUSAGE_SELF, &ru);
   const double idle = idle_cpu_percent(10);
   std::printf(
       "{\"recording\":\"%s\",\"span_s\":%.2f,\"input_frames\":%zu,\"realtime_x_headless\":%.1f,"
       "\"realtime_x_render_1080p\":%.2f,\"frame_us_p50\":%.0f,\"frame_us_p99\":%.0f,\"peak_rss_kb\":%ld,"
-      "\"idle_cpu_percent\":%.2f}\n",
+      "\"idle_cpu_percent\":%.2f,\"present_latency_ms_p50\":%.2f,\"present_latency_ms_p99\":%.2f,"
+      "\"present_renderer\":\"%s\"}\n",
       path.substr(path.rfind('/') + 1).c_str(), span_s, frames.size(), span_s / headless_s, span_s / render_s,
-      percentile(frame_us, 0.5), percentile(frame_us, 0.99), ru.ru_maxrss, idle);
+      percentile(frame_us, 0.5), percentile(frame_us, 0.99), ru.ru_maxrss, idle, latency.p50(), latency.p99(),
+      gpu ? backend_name(gpu->backend()) : "none");
 }

@@ -10,3 +10,8 @@ target_link_libraries(test-renderer-gpu PRIVATE fandeck_catch_main fandeck_daemo
 target_compile_definitions(test-renderer-gpu PRIVATE FANDECK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 catch_discover_tests(test-renderer-gpu TEST_PREFIX "test-renderer-gpu: "
   PROPERTIES SKIP_REGULAR_EXPRESSION "SKIPPED: " ENVIRONMENT "SDL_VIDEODRIVER=offscreen")
+
+find_package(nlohmann_json 3 REQUIRED)
+fandeck_add_test(test-present
+  SOURCES test_idle_frames.cpp
+  LIBS nlohmann_json::nlohmann_json)

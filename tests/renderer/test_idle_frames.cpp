@@ -1,0 +1,93 @@
+// `fandeck run` draws only when something changed: at rest, with nobody
+// touching it and only questions on the control socket, it presents no
+// frame; a command that moves the fan presents frames again. Frames are
+// counted by the daemon (`ctl state` "frames_presented"), not timed.
+#include <signal.h>
+#include <sys/socket.h>
+#include <sys/un.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <fstream>
+#include <string>
+#include <thread>
+
+#include <catch2/catch.hpp>
+#include <nlohmann/json.hpp>
+
+using namespace std::chrono_literals;
+
+namespace {
+
+std::string ask(const std::string& path, const std::string& line) {
+  int fd = ::socket(AF_UNIX, SOCK_STREAM | SOCK_CLOEXEC, 0);
+  sockaddr_un a{};
+  a.sun_family = AF_UNIX;
+  std::snprintf(a.sun_path, sizeof a.sun_path, "%s", path.c_str());
+  if (::connect(fd, reinterpret_cast<sockaddr*>(&a), sizeof a) != 0) {
+    ::close(fd);
+    return "";
+  }
+  timeval tv{5, 0};
+  setsockopt(fd, SOL_SOCKET, SO_RCVTIMEO, &tv, sizeof tv);
+  const std::string out = line + "\n";
+  (void)::write(fd, out.data(), out.size());
+  std::string reply;
+  char c;
+  while (::read(fd, &c, 1) == 1 && c != '\n') reply += c;
+  ::close(fd);
+  return reply;
+}
+
+nlohmann::json state(const std::string& sock) {
+  auto j = nlohmann::json::parse(ask(sock, "state"), nullptr, false);
+  REQUIRE(j.is_object());
+  return j;
+}
+
+}  // namespace
+
+TEST_CASE("fandeck run presents no frame at rest, and frames again when a command moves the fan") {
+  const std::string base = "/tmp/fandeck-idle-" + std::to_string(::getpid());
+  const std::string sock = base + ".sock", config = base + ".toml", log = base + ".log";
+  std::ofstream(config) << "[display]\nwidth = 640\nheight = 400\nfullscreen = false\n";
+  const pid_t pid = fork();
+  if (pid == 0) {
+    setenv("SDL_VIDEODRIVER", "offscreen", 1);
+    freopen(log.c_str(), "w", stderr);
+    execl(FANDECK_BIN, "fandeck", "run", "--window", "--config", config.c_str(), "--control", sock.c_str(), nullptr);
+    _exit(127);
+  }
+  for (int i = 0; i < 200 && ::access(sock.c_str(), F_OK) != 0; ++i) std::this_thread::sleep_for(50ms);
+  REQUIRE(::access(sock.c_str(), F_OK) == 0);
+
+  // Settled: two answers half a second apart with the same count.
+  std::uint64_t before = 0;
+  bool settled = false;
+  for (int i = 0; i < 40 && !settled; ++i) {
+    before = state(sock)["frames_presented"].get<std::uint64_t>();
+    std::this_thread::sleep_for(500ms);
+    settled = state(sock)["frames_presented"].get<std::uint64_t>() == before;
+  }
+  REQUIRE(settled);
+  CHECK(before >= 1);  // the first frame, at least
+  // An idle spell full of questions: nothing is drawn for them.
+  for (int i = 0; i < 20; ++i) {
+    const auto s = state(sock);
+    CHECK(s["frames_presented"].get<std::uint64_t>() == before);
+    CHECK(s["latency_ms"].contains("p50"));
+    CHECK(s["latency_ms"].contains("p99"));
+    std::this_thread::sleep_for(75ms);
+  }
+  CHECK(ask(sock, "grid on") == R"({"ok":true})");
+  std::uint64_t after = before;
+  for (int i = 0; i < 100 && after <= before + 1; ++i) after = state(sock)["frames_presented"].get<std::uint64_t>();
+  CHECK(after > before + 1);  // the blades fly into the grid, frame by frame
+
+  kill(pid, SIGTERM);
+  int st = 0;
+  waitpid(pid, &st, 0);
+  CHECK(WIFEXITED(st));
+  std::remove(config.c_str()), std::remove(log.c_str());
+}
