@@ -28,10 +28,17 @@ add_library(fandeck_daemon STATIC
   commands_kiosk.cpp
   binding.cpp
   table.cpp
+  rotation.cpp
+  attract.cpp
   settings.cpp
   snapshot_json.cpp
   replay.cpp
   run.cpp
+  run_schedule.cpp
+  run_sources.cpp
+  run_tables.cpp
+  run_display.cpp
+  run_control.cpp
   commands_pipeline.cpp
 )
 target_include_directories(fandeck_daemon PUBLIC ${PROJECT_SOURCE_DIR})
@@ -55,6 +62,7 @@ install(TARGETS fandeck RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 pkg_check_modules(TOMLPLUSPLUS REQUIRED IMPORTED_TARGET tomlplusplus)
 target_sources(fandeck_daemon PRIVATE
   config.cpp
+  config_kiosk.cpp
   control.cpp
   control_command.cpp
   control_signals.cpp

@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <iostream>
 
+#include "daemon/attract.h"
 #include "daemon/commands.h"
 #include "daemon/libinput_seat.h"
 #include "daemon/replay.h"
@@ -13,14 +14,6 @@
 namespace fandeck {
 
 namespace {
-
-// The bundled tour: next to the sources in a build tree, under
-// <datadir>/fandeck once installed.
-std::string tour_path() {
-  for (std::string p : {std::string(FANDECK_SOURCE_DATA) + "/tour.yml", std::string(FANDECK_INSTALLED_DATA) + "/tour.yml"})
-    if (std::filesystem::exists(p)) return p;
-  return {};
-}
 
 bool display_available() {
   if (const char* d = std::getenv("SDL_VIDEODRIVER")) return std::string(d) != "offscreen" && std::string(d) != "dummy";
@@ -42,6 +35,11 @@ bool load(const std::string& path, Config& into, std::ostream& err) {
   }
   into = *l.config;
   return true;
+}
+
+void add_rotation_option(CLI::App* app, int& degrees) {
+  app->add_option("--rotation", degrees, "degrees clockwise the picture is turned on the panel (overrides [display] rotation)")
+      ->check(CLI::IsMember({0, 90, 180, 270}));
 }
 
 }  // namespace
@@ -72,8 +70,11 @@ void add_pipeline_commands(CLI::App& app, int* result) {
   p->add_option("--screenshot", rp.screenshot, "save the last frame as PNG");
   p->add_option("--frames-dir", rp.frames_dir, "save every frame as PNG into DIR");
   p->add_option("--dump-state", rp.dump_state, "write the fan's final state as JSON");
+  static int rp_rotation = -1;
+  add_rotation_option(p, rp_rotation);
   p->callback([result] {
     if (!load(rp_config, rp.config, std::cerr)) { *result = exit_bad_input; return; }
+    if (rp_rotation >= 0) rp.config.display.rotation = rp_rotation;
     if (!rp_size.empty()) {
       double w = 0, h = 0;
       if (!parse_size(rp_size, w, h)) {
@@ -94,17 +95,20 @@ void add_pipeline_commands(CLI::App& app, int* result) {
   d->add_option("--out", demo_out, "where the headless tour writes its pictures (default ./fandeck-demo)");
   d->add_flag("--headless", demo_headless, "always the recorded tour, offscreen");
   d->add_option("--renderer", demo_renderer, "gpu, cpu or auto (default auto: the GPU headless where it can)")->check(renderers);
+  static int demo_rotation = -1;
+  add_rotation_option(d, demo_rotation);
   d->callback([result] {
     if (!demo_headless && display_available() && touchscreen_available()) {
       RunOptions live;
       live.window = true;
+      live.rotation = demo_rotation;
       live.control_path = "/tmp/fandeck-demo-control";
       live.renderer = demo_renderer;
       *result = run(live, std::cerr);
       return;
     }
     ReplayOptions tour;
-    tour.input.path = tour_path();
+    tour.input.path = bundled_tour();
     if (tour.input.path.empty()) {
       std::cerr << "fandeck demo: the bundled tour recording is missing\n";
       *result = exit_failure;
@@ -112,6 +116,7 @@ void add_pipeline_commands(CLI::App& app, int* result) {
     }
     tour.headless = tour.fast = tour.until_rest = true;
     tour.renderer = demo_renderer;
+    if (demo_rotation >= 0) tour.config.display.rotation = demo_rotation;
     // The tour was recorded for 1920x1080 (the default); PNG encoding
     // dominates, so 5 frames a second keeps it to about half a minute.
     tour.fps = 5;

@@ -72,6 +72,9 @@ struct DisplaySettings {
   bool vsync = true;
   bool debug_overlay = false;
   std::string renderer = "auto";  // "gpu", "cpu" or "auto" (GPU if it starts, else CPU)
+  // Degrees clockwise the picture is turned on the panel (0, 90, 180, 270):
+  // a panel mounted turned shows the fan upright, touches follow.
+  int rotation = 0;
   bool operator==(const DisplaySettings&) const = default;
 };
 
@@ -93,6 +96,15 @@ struct ControlSettings {
   bool operator==(const ControlSettings&) const = default;
 };
 
+// The kiosk's unattended behaviour and fleet reporting.
+struct KioskSettings {
+  double attract_after_s = 0;      // no touch for this long: the attract loop plays (0: never)
+  std::string attract_recording;   // the loop; empty: the bundled tour
+  double blank_after_s = 0;        // no touch for this long: the screen goes black (0: never)
+  std::string metrics_file;        // Prometheus textfile, rewritten every 15 s; empty: none
+  bool operator==(const KioskSettings&) const = default;
+};
+
 struct Config {
   Catalogue catalogue;
   FanSettings fan;
@@ -100,6 +112,7 @@ struct Config {
   DisplaySettings display;
   TouchSettings touch;
   ControlSettings control;
+  KioskSettings kiosk;
   bool operator==(const Config&) const = default;
 };
 
