@@ -71,6 +71,7 @@ struct DisplaySettings {
   std::string driver;       // SDL video driver; empty lets SDL choose
   bool vsync = true;
   bool debug_overlay = false;
+  std::string renderer = "auto";  // "gpu", "cpu" or "auto" (GPU if it starts, else CPU)
   // Degrees clockwise the picture is turned on the panel (0, 90, 180, 270):
   // a panel mounted turned shows the fan upright, touches follow.
   int rotation = 0;

@@ -59,7 +59,9 @@ int run(const RunOptions& o, std::ostream& log) {
   if (!config_ok) return exit_bad_input;
   LiveConfig config(config_path, initial);
 
-  auto display = Display::open(config.current().display, o.window, log);
+  DisplaySettings shown = config.current().display;
+  if (!o.renderer.empty()) shown.renderer = o.renderer;  // --renderer
+  auto display = Display::open(shown, o.window, log);
   if (!display) return exit_failure;
   Tables tables(config, display->width(), display->height(), o.rotation, log);
   const std::string socket = o.control_path.empty() ? config.current().control.socket : o.control_path;

@@ -23,6 +23,11 @@ class Commands : public ControlHandler {
     Table& table = tables_.table();
     Fan& fan = table.fan();
     const std::int64_t t = table.fan_now_us();
+    if (c.verb == ControlCommand::Verb::state) {  // a question changes nothing: no frame for it
+      const PresentLatency& l = display_.latency();
+      return {{"ok", true}, {"mode", to_string(tables_.mode())}, {"state", to_json(table.snapshot())},
+              {"latency_ms", {{"p50", l.p50()}, {"p99", l.p99()}}}, {"frames_presented", display_.frames_presented()}};
+    }
     display_.invalidate();  // a command may act on the fan: draw and step again
     table.poke();
     const Part cover{Part::Kind::cover, -1, -1};
@@ -38,8 +43,7 @@ class Commands : public ControlHandler {
         if (c.id < 0 || c.id >= fan.blade_count()) return refuse("no blade " + std::to_string(c.id));
         if (!fan.reorient(c.id, t)) return refuse("cannot re-orient to blade " + std::to_string(c.id));
         break;
-      case ControlCommand::Verb::state:
-        return {{"ok", true}, {"mode", to_string(tables_.mode())}, {"state", to_json(table.snapshot())}};
+      case ControlCommand::Verb::state: break;  // answered above
       case ControlCommand::Verb::screenshot: {
         std::string why;
         if (!display_.screenshot(tables_, c.path, &why)) return refuse(c.path + ": " + why);

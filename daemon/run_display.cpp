@@ -31,12 +31,14 @@ std::unique_ptr<Display> Display::open(const DisplaySettings& d, bool window, st
   ropt.width = d.width;
   ropt.height = d.height;
   ropt.vsync = d.vsync;
+  parse_backend(d.renderer, ropt.backend);
   std::string why;
   auto renderer = Renderer::create(ropt, &why);
   if (!renderer) {
     log << "fandeck: cannot open the display: " << why << '\n';
     return nullptr;
   }
+  log << "fandeck: " << describe_backend(*renderer) << '\n';
   return std::unique_ptr<Display>(new Display(std::move(renderer), d.debug_overlay));
 }
 
@@ -44,7 +46,7 @@ Display::Display(std::unique_ptr<Renderer> renderer, bool overlay)
     : renderer_(std::move(renderer)), upright_(renderer_->style()), overlay_on_(overlay) {}
 
 void Display::touched(std::int64_t t_us) {
-  last_input_us_ = t_us;
+  if (!oldest_input_us_) oldest_input_us_ = t_us;
   dirty_ = true;
 }
 
@@ -128,6 +130,8 @@ void Display::frame(Tables& tables) {
   draw(tables);
   renderer_->present();  // waits for vsync on a real display
   last_draw_us_ = monotonic_us();
+  if (oldest_input_us_) latency_.record(static_cast<double>(last_draw_us_ - oldest_input_us_) / 1000.0);
+  oldest_input_us_ = 0;
   dirty_ = false;
 }
 
@@ -142,7 +146,7 @@ void Display::draw(Tables& tables) {
   const std::int64_t t = monotonic_us();
   if (last_draw_us_ > 0 && t > last_draw_us_) fps_ = 0.9 * fps_ + 0.1 * (1e6 / static_cast<double>(t - last_draw_us_));
   ov.fps = fps_;
-  ov.latency_ms = last_input_us_ > 0 ? static_cast<double>(t - last_input_us_) / 1000.0 : -1;
+  ov.latency_ms = latency_.p50(), ov.latency_p99_ms = latency_.p99();
   renderer_->draw(fan, &ov);
 }
 

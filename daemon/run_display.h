@@ -16,6 +16,7 @@
 #include <string>
 
 #include "daemon/config.h"
+#include "daemon/present_latency.h"
 #include "renderer/renderer.h"
 
 union SDL_Event;
@@ -35,7 +36,11 @@ class Display {
   int height() const { return renderer_->height(); }
 
   void invalidate() { dirty_ = true; }  // something changed: draw next round
-  void touched(std::int64_t t_us);      // input stamped t_us arrived (for the latency overlay)
+  // Input stamped t_us (kernel, CLOCK_MONOTONIC) arrived: the next frame
+  // presented reflects it; its latency counts from the oldest such stamp.
+  void touched(std::int64_t t_us);
+  const PresentLatency& latency() const { return latency_; }
+  std::uint64_t frames_presented() const { return renderer_->frames_presented(); }
   // The next frame while anything moves, else the next SDL pump.
   void watch(Schedule& schedule, const Tables& tables) const;
   // SDL's queue: window size, keys, the development mouse. False on quit.
@@ -59,7 +64,9 @@ class Display {
   bool black_ = false;  // a blanked screen shows its black frame: draw nothing
   bool mouse_down_ = false;
   int reorient_next_ = 0;  // the `r` key steps through the blades
-  std::int64_t last_draw_us_ = 0, last_input_us_ = 0;
+  std::int64_t last_draw_us_ = 0;
+  std::int64_t oldest_input_us_ = 0;  // the oldest touch not yet presented; 0: none
+  PresentLatency latency_;
   double fps_ = 60;  // smoothed, for the overlay
 };
 

@@ -66,7 +66,7 @@ std::int64_t Sources::dispatch(const Schedule& schedule, Tables& tables) {
   frames_.clear();
   touch_->read(frames_);
   for (const TouchFrame& f : frames_) tables.feed(f);
-  return frames_.empty() ? -1 : frames_.back().t_us;
+  return frames_.empty() ? -1 : frames_.front().t_us;  // the oldest: latency counts from it
 }
 
 }  // namespace fandeck
