@@ -21,6 +21,8 @@ add_library(fandeck_daemon STATIC
   evdev_source.cpp
   libinput_seat.cpp
   commands_input.cpp
+  commands_record.cpp
+  live_input.cpp
   cli_input.cpp
   gesture_json.cpp
   replay_clock.cpp

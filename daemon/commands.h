@@ -9,7 +9,8 @@ namespace fandeck {
 enum ExitCode { exit_ok = 0, exit_failure = 1, exit_bad_input = 2 };
 
 // Sets `*result` when the subcommand ran.
-void add_input_commands(CLI::App& app, int* result);    // frames, convert, devices
+void add_input_commands(CLI::App& app, int* result);    // frames, convert, devices, record
+void add_record_command(CLI::App& app, int* result);    // record
 void add_gesture_commands(CLI::App& app, int* result);  // gestures
 void add_kiosk_commands(CLI::App& app, int* result);    // config check, ctl
 void add_pipeline_commands(CLI::App& app, int* result); // run, replay, demo

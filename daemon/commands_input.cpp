@@ -8,6 +8,7 @@
 #include "daemon/commands.h"
 #include "daemon/frame_json.h"
 #include "daemon/libinput_seat.h"
+#include "daemon/live_input.h"
 #include "daemon/mt_decoder.h"
 #include "daemon/protocol_a.h"
 #include "daemon/recording.h"
@@ -16,7 +17,40 @@ namespace fandeck {
 
 namespace {
 
-int frames(const InputArgs& a) {
+// Live frames, the integrator's `libinput debug-events`.
+int live_frames(const LiveArgs& a) {
+  try {
+    auto src = open_live(a);
+    TouchSource& s = *src;
+    if (!a.seat.empty()) std::cerr << "fandeck frames: listening on seat " << a.seat << std::endl;
+    const LiveEnd end = read_live(s, a.seconds, [](const TouchFrame& f) {
+      std::cout << to_json(f).dump() << std::endl;  // a line at a time: someone is watching
+    }, [&s] {
+      std::cerr << "fandeck frames: reading " << s.describe() << std::endl;
+      return false;
+    });
+    if (end == LiveEnd::removed) std::cerr << "fandeck frames: the device was removed\n";
+    return exit_ok;
+  } catch (const InputError& e) {
+    std::cerr << e.what() << '\n';
+    return exit_bad_input;
+  } catch (const std::runtime_error& e) {
+    std::cerr << "fandeck frames: " << e.what() << '\n';
+    return exit_failure;
+  }
+}
+
+int frames(const InputArgs& a, const LiveArgs& live) {
+  const int given = !a.path.empty() + !live.device.empty() + !live.seat.empty();
+  if (given != 1) {
+    std::cerr << "fandeck frames: give one of FILE, --device NODE or --seat SEAT\n";
+    return exit_failure;
+  }
+  if (a.path.empty()) {
+    LiveArgs l = live;
+    l.surface = a.surface;
+    return live_frames(l);
+  }
   try {
     DecoderOptions opt;
     Recording rec = open_recording(a, opt);
@@ -55,12 +89,19 @@ int convert(const InputArgs& a, const std::string& out_path, bool slots) {
 
 void add_input_commands(CLI::App& app, int* result) {
   static InputArgs frames_args, convert_args;
+  static LiveArgs live;
   static std::string out_path = "-";
   static bool slots = false;
 
-  auto* f = app.add_subcommand("frames", "Decode a recording into touch frames, one JSON line each");
+  auto* f = app.add_subcommand("frames", "Decode a recording, or read a touchscreen, into touch frames, one JSON line each");
   add_input_args(f, frames_args);
-  f->callback([result] { *result = frames(frames_args); });
+  f->get_option("FILE")->required(false);
+  f->add_option("--device", live.device, "read this evdev node live (libevdev) instead of a file");
+  f->add_option("--seat", live.seat, "read this udev seat's touchscreens live (libinput) instead of a file");
+  f->add_option("--seconds", live.seconds, "stop live reading after this long (default: SIGINT, SIGTERM or removal)")
+      ->check(CLI::PositiveNumber);
+  f->callback([result] { *result = frames(frames_args, live); });
+  add_record_command(app, result);
 
   auto* c = app.add_subcommand("convert", "Convert a recording to libinput record YAML");
   add_input_args(c, convert_args);

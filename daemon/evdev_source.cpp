@@ -112,6 +112,7 @@ void EvdevSource::read(std::vector<TouchFrame>& out) {
         continue;
       }
     }
+    if (on_event) on_event(e);
     if (auto f = decoder_->feed(e)) out.push_back(std::move(*f));
   }
 }

@@ -3,6 +3,7 @@
 // LIBEVDEV_READ_FLAG_SYNC and fed to the decoder as an ordinary frame.
 #pragma once
 
+#include <functional>
 #include <memory>
 
 #include "daemon/input_device.h"
@@ -28,6 +29,9 @@ class EvdevSource : public TouchSource {
   bool connected() const override { return connected_; }
   std::string describe() const override;
   const DeviceInfo& device() const { return device_; }
+  // Sees every event as the decoder gets it (`fandeck record`): after a
+  // SYN_DROPPED, libevdev's resync events instead of what was lost.
+  std::function<void(const RawEvent&)> on_event;
 
  private:
   std::string node_;

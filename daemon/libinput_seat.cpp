@@ -100,12 +100,19 @@ std::string LibinputSource::describe() const {
   return s;
 }
 
+std::vector<std::string> LibinputSource::nodes() const {
+  std::vector<std::string> out;
+  for (auto& [d, device] : devices_) out.push_back(device.node);
+  return out;
+}
+
 void LibinputSource::add_device(libinput_device* dev) {
   Device d;
   d.name = std::string(libinput_device_get_name(dev)) + " (" + node_of(dev) + ")";
   // The axes, from the fd libinput opened: its udev node's, else the only one.
   udev_device* u = libinput_device_get_udev_device(dev);
   const char* devnode = u ? udev_device_get_devnode(u) : nullptr;
+  d.node = devnode ? devnode : node_of(dev);
   auto it = devnode ? fds_.find(devnode) : fds_.end();
   if (it == fds_.end() && fds_.size() == 1) it = fds_.begin();
   ::libevdev* evdev = nullptr;

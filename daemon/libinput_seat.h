@@ -40,6 +40,7 @@ class LibinputSource : public TouchSource {
   SurfaceSize surface() const override { return surface_; }
   bool connected() const override { return !devices_.empty(); }
   std::string describe() const override;
+  std::vector<std::string> nodes() const;  // the touch devices' nodes
 
   // For open_restricted/close_restricted: the fds libinput holds, by path.
   void opened(const char* path, int fd) { fds_[path] = fd; }
@@ -51,7 +52,7 @@ class LibinputSource : public TouchSource {
     ::libinput_device* device = nullptr;
   };
   struct Device {
-    std::string name;
+    std::string name, node;
     bool units = false;     // x/y axes known: positions in device units
     AbsAxis x{}, y{};
     double mm_per_x = 0, mm_per_y = 0;

@@ -8,6 +8,8 @@
 #include <map>
 #include <sstream>
 
+#include "trace_util.h"
+
 namespace fandeck::umock {
 
 namespace {
@@ -44,6 +46,11 @@ std::vector<Trace> traces() {
 }
 
 Recording read(const Trace& t) { return read_recording(t.path, t.desc); }
+
+std::string test_file_frames(const Trace& t) {
+  std::string cmd = std::string(FANDECK_BIN) + " frames '" + t.path + "'" + (t.desc.empty() ? "" : " --desc '" + t.desc + "'");
+  return test::run(cmd).out;
+}
 
 void pump(TouchSource& src, std::vector<TouchFrame>& out, int ms) {
   pollfd p{src.fd(), POLLIN, 0};

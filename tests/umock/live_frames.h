@@ -20,6 +20,8 @@ struct Trace {
 // live device can give unchanged (no SYN_DROPPED in the stream, one device).
 std::vector<Trace> traces();
 Recording read(const Trace& t);
+// `fandeck frames` on the trace's file: its JSON lines.
+std::string test_file_frames(const Trace& t);
 
 // Reads `src` for up to `ms` ms, appending frames (one poll + read).
 void pump(TouchSource& src, std::vector<TouchFrame>& out, int ms = 100);

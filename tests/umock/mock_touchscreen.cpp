@@ -114,6 +114,9 @@ MockTouchscreen::~MockTouchscreen() {
 void MockTouchscreen::plug() {
   char pts[128] = {};
   if (openpty(&master_, &slave_, pts, nullptr, nullptr) != 0) throw std::runtime_error("openpty failed");
+  // Not inherited: a child holding the master would never see the hang-up.
+  fcntl(master_, F_SETFD, FD_CLOEXEC);
+  fcntl(slave_, F_SETFD, FD_CLOEXEC);
   termios t{};
   tcgetattr(slave_, &t);
   cfmakeraw(&t);

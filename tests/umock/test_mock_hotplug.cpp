@@ -158,3 +158,4 @@ TEST_CASE("libevdev resyncs to the device's true state after a SYN_DROPPED mid-t
   std::vector<TouchFrame> file_rest(all.end() - static_cast<long>(live_rest.size()), all.end());
   CHECK(differ(touches(live_rest), touches(file_rest), 0) == "");
 }
+
