@@ -30,6 +30,8 @@ add_library(fandeck_daemon STATIC
   table.cpp
   rotation.cpp
   attract.cpp
+  calibrate.cpp
+  calibrate_live.cpp
   settings.cpp
   snapshot_json.cpp
   replay.cpp

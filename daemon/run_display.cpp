@@ -146,19 +146,23 @@ void Display::draw(Tables& tables) {
   renderer_->draw(fan, &ov);
 }
 
+FanSnapshot Display::nothing() {
+  FanSnapshot s;  // no blade, and the cover far off any canvas
+  s.cover.attached = false;
+  s.cover.pivot = {-1e5f, -1e5f};
+  s.cover.tip = {-1e5f + 1, -1e5f};
+  s.cover.width_px = 1;
+  return s;
+}
+
 void Display::draw_black() {
-  // Nothing but a black backdrop: no blade, and the cover far off the canvas.
+  // Nothing but a black backdrop.
   Style black = upright_;
   black.background_top = black.background_bottom = Colour{0, 0, 0};
   black.vignette = 0;
   black.shadow_alpha = 0;
   renderer_->style() = black;
-  FanSnapshot nothing;
-  nothing.cover.attached = false;
-  nothing.cover.pivot = {-1e5f, -1e5f};
-  nothing.cover.tip = {-1e5f + 1, -1e5f};
-  nothing.cover.width_px = 1;
-  renderer_->draw(nothing);
+  renderer_->draw(nothing());
   renderer_->present();
   black_ = true;
   dirty_ = false;

@@ -42,6 +42,8 @@ class Display {
   bool pump(Tables& tables);
   // Draws and presents if something changed or the fan moves.
   void frame(Tables& tables);
+  // A snapshot with nothing in sight: the backdrop alone (blank, calibrate).
+  static FanSnapshot nothing();
   // Draws the tables now and saves the canvas as PNG.
   bool screenshot(Tables& tables, const std::string& path, std::string* why);
 

@@ -14,6 +14,8 @@ namespace {
 
 constexpr std::int64_t retry_device_us = 1'000'000;
 
+}  // namespace
+
 std::unique_ptr<TouchSource> open_touch(const TouchSettings& t, std::ostream& log) {
   try {
     if (t.backend == TouchBackend::libevdev) {
@@ -26,8 +28,6 @@ std::unique_ptr<TouchSource> open_touch(const TouchSettings& t, std::ostream& lo
     return nullptr;
   }
 }
-
-}  // namespace
 
 Sources::Sources(const TouchSettings& settings, std::ostream& log) : settings_(settings), log_(log) {
   touch_ = open_touch(settings_, log_);

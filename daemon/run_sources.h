@@ -16,6 +16,9 @@ namespace fandeck {
 class Schedule;
 class Tables;
 
+// The configured touch source, or nullptr (logged) when it cannot be opened.
+std::unique_ptr<TouchSource> open_touch(const TouchSettings& settings, std::ostream& log);
+
 class Sources {
  public:
   Sources(const TouchSettings& settings, std::ostream& log);
