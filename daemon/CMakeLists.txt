@@ -8,6 +8,7 @@ pkg_check_modules(LIBSYSTEMD REQUIRED IMPORTED_TARGET libsystemd)
 find_package(yaml-cpp REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
+find_package(prometheus-cpp CONFIG REQUIRED)  # Debian: prometheus-cpp-dev
 
 # Everything but main() lives in the library, so tests link the real code.
 add_library(fandeck_daemon STATIC
@@ -32,6 +33,7 @@ add_library(fandeck_daemon STATIC
   attract.cpp
   calibrate.cpp
   calibrate_live.cpp
+  metrics.cpp
   settings.cpp
   snapshot_json.cpp
   replay.cpp
@@ -47,11 +49,12 @@ target_include_directories(fandeck_daemon PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(fandeck_daemon PUBLIC
   fandeck_gestures fandeck_physics fandeck_renderer
   PkgConfig::LIBEVDEV PkgConfig::LIBINPUT PkgConfig::LIBUDEV PkgConfig::MTDEV
-  PkgConfig::LIBSYSTEMD yaml-cpp nlohmann_json::nlohmann_json CLI11::CLI11)
+  PkgConfig::LIBSYSTEMD yaml-cpp nlohmann_json::nlohmann_json CLI11::CLI11 prometheus-cpp::core)
 
 # The bundled tour recording for `fandeck demo`: found in the source tree
 # when run from a build, under <datadir>/fandeck once installed.
 target_compile_definitions(fandeck_daemon PRIVATE
+  FANDECK_VERSION="${PROJECT_VERSION}"
   FANDECK_SOURCE_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
   FANDECK_INSTALLED_DATA="${CMAKE_INSTALL_FULL_DATADIR}/fandeck")
 install(FILES data/tour.yml DESTINATION ${CMAKE_INSTALL_DATADIR}/fandeck)

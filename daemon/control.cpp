@@ -345,9 +345,13 @@ int ctl_command(const std::string& socket_path, const std::vector<std::string>& 
     while ((nl = buf.find('\n')) != std::string::npos) {
       const std::string reply = buf.substr(0, nl);
       buf.erase(0, nl + 1);
-      out << reply << '\n' << std::flush;
+      const json j = status < 0 ? json::parse(reply, nullptr, false) : json();
+      // `metrics` replies carry a text document: print it as it is.
+      if (j.is_object() && j.contains("exposition") && j["exposition"].is_string())
+        out << j["exposition"].get<std::string>() << std::flush;
+      else
+        out << reply << '\n' << std::flush;
       if (status < 0) {
-        const json j = json::parse(reply, nullptr, false);
         status = (j.is_object() && j.value("ok", false) == true) ? 0 : 1;
         if (!subscribe || status != 0) {
           close(fd);

@@ -43,11 +43,12 @@ std::variant<ControlCommand, std::string> parse_control_command(std::string_view
   };
   std::string error;
   if (verb == "open" || verb == "close" || verb == "state" || verb == "reload" ||
-      verb == "subscribe") {
+      verb == "subscribe" || verb == "metrics") {
     cmd.verb = verb == "open"    ? Verb::open
                : verb == "close" ? Verb::close
                : verb == "state" ? Verb::state
                : verb == "reload" ? Verb::reload
+               : verb == "metrics" ? Verb::metrics
                                   : Verb::subscribe;
     error = arity(0, std::string(verb).c_str());
   } else if (verb == "lock" || verb == "grid") {

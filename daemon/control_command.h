@@ -1,7 +1,7 @@
 // ControlCommand: one line of the control socket protocol, parsed.
 //
 //   open | close | lock on|off | grid on|off | reorient ID | state
-//   | screenshot PATH | reload | subscribe
+//   | screenshot PATH | reload | subscribe | metrics
 //
 // Words are separated by spaces or tabs; a trailing '\r' is ignored.
 #pragma once
@@ -13,7 +13,7 @@
 namespace fandeck {
 
 struct ControlCommand {
-  enum class Verb { open, close, lock, grid, reorient, state, screenshot, reload, subscribe };
+  enum class Verb { open, close, lock, grid, reorient, state, screenshot, reload, subscribe, metrics };
   Verb verb = Verb::state;
   bool on = false;      // lock, grid
   int id = 0;           // reorient: the blade id

@@ -64,8 +64,14 @@ int run(const RunOptions& o, std::ostream& log) {
   Tables tables(config, display->width(), display->height(), o.rotation, log);
   const std::string socket = o.control_path.empty() ? config.current().control.socket : o.control_path;
   if (!control.listen(socket, tables, *display, log)) return exit_failure;
-  tables.on_gesture([&](const Gesture& g) { control.publish(g, tables.width(), tables.height()); });
+  tables.on_gesture([&](const Gesture& g) {
+    control.metrics().gesture(g.type);
+    control.publish(g, tables.width(), tables.height());
+  });
   Sources sources(config.current().touch, log);
+  tables.report_to(control.metrics());
+  display->report_to(control.metrics());
+  sources.report_to(control.metrics());
 
   tables.advance_to(monotonic_us());
   display->frame(tables);

@@ -17,7 +17,8 @@ namespace {
 // The control socket's commands, executed on the tables and the screen.
 class Commands : public ControlHandler {
  public:
-  Commands(Tables& tables, Display& display) : tables_(tables), display_(display) {}
+  Commands(Tables& tables, Display& display, Metrics& metrics)
+      : tables_(tables), display_(display), metrics_(metrics) {}
 
   nlohmann::json handle(const ControlCommand& c) override {
     Table& table = tables_.table();
@@ -46,9 +47,14 @@ class Commands : public ControlHandler {
         return {{"ok", true}, {"path", c.path}};
       }
       case ControlCommand::Verb::reload:
-        if (std::string error = tables_.reload(); !error.empty()) return refuse(error);
+        if (std::string error = tables_.reload(); !error.empty()) {
+          metrics_.reload(false);
+          return refuse(error);
+        }
+        metrics_.reload(true);
         break;
       case ControlCommand::Verb::subscribe: break;  // the server streams gestures
+      case ControlCommand::Verb::metrics: return {{"ok", true}, {"exposition", metrics_.exposition(monotonic_us())}};
     }
     return {{"ok", true}};
   }
@@ -58,11 +64,12 @@ class Commands : public ControlHandler {
 
   Tables& tables_;
   Display& display_;
+  Metrics& metrics_;
 };
 
 }  // namespace
 
-Control::Control() : signals_({SIGHUP, SIGTERM, SIGINT}) {}
+Control::Control() : signals_({SIGHUP, SIGTERM, SIGINT}), metrics_(monotonic_us()) {}
 
 Control::~Control() = default;
 
@@ -73,9 +80,10 @@ bool Control::listen(const std::string& path, Tables& tables, Display& display, 
     log << "fandeck: control socket: " << e.what() << '\n';
     return false;
   }
-  commands_ = std::make_unique<Commands>(tables, display);
+  commands_ = std::make_unique<Commands>(tables, display, metrics_);
   tables_ = &tables;
   display_ = &display;
+  log_ = &log;
   return true;
 }
 
@@ -86,6 +94,7 @@ void Control::watch(Schedule& schedule) {
     schedule.wake_by(schedule.now() + ms * 1000LL);
   if (const std::int64_t w = notify_.watchdog_due_in_us(schedule.now()); w >= 0)
     schedule.wake_by(schedule.now() + w);
+  if (!tables_->config().current().kiosk.metrics_file.empty()) schedule.wake_by(metrics_file_.next_us());
 }
 
 bool Control::dispatch(const Schedule& schedule) {
@@ -95,13 +104,20 @@ bool Control::dispatch(const Schedule& schedule) {
     if (signals_.take(SIGTERM) || signals_.take(SIGINT)) running = false;
     if (signals_.take(SIGHUP)) {
       notify_.reloading();
-      tables_->reload();
+      metrics_.reload(tables_->reload().empty());
       display_->invalidate();
       notify_.ready();
     }
   }
   server_->handle_ready(schedule.fds(), now_us_ / 1000, *commands_);
   notify_.watchdog(now_us_);
+  const std::string& file = tables_->config().current().kiosk.metrics_file;
+  if (!file.empty() && metrics_file_.due(now_us_)) {
+    std::string why;
+    const bool written = metrics_.write_file(file, now_us_, &why);
+    if (!written && !said_metrics_) *log_ << "fandeck: metrics file: " << why << '\n';
+    said_metrics_ = !written;  // said once per spell of failures
+  }
   return running;
 }
 

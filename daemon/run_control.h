@@ -14,7 +14,9 @@
 
 #include "daemon/control.h"
 #include "daemon/control_signals.h"
+#include "daemon/metrics.h"
 #include "daemon/notify.h"
+#include "daemon/run_schedule.h"
 
 namespace fandeck {
 
@@ -33,10 +35,12 @@ class Control {
   bool listen(const std::string& path, Tables& tables, Display& display, std::ostream& log);
   const std::string& path() const { return server_->path(); }
   ServiceNotifier& notify() { return notify_; }
+  Metrics& metrics() { return metrics_; }
 
   // The signal pipe, the socket and its clients' timeouts, the watchdog.
   void watch(Schedule& schedule);
-  // Signals, commands, the watchdog ping. False once asked to stop.
+  // Signals, commands, the watchdog ping, the metrics file. False once
+  // asked to stop.
   bool dispatch(const Schedule& schedule);
   // Streams a gesture to the `subscribe` clients.
   void publish(const Gesture& gesture, int width, int height);
@@ -44,10 +48,14 @@ class Control {
  private:
   SignalPipe signals_;
   ServiceNotifier notify_;
+  Metrics metrics_;
+  Every metrics_file_{15'000'000};  // [kiosk] metrics_file is rewritten this often
   std::unique_ptr<ControlServer> server_;
   std::unique_ptr<ControlHandler> commands_;
   Tables* tables_ = nullptr;
   Display* display_ = nullptr;
+  std::ostream* log_ = nullptr;
+  bool said_metrics_ = false;
   int signal_slot_ = -1;
   std::int64_t now_us_ = 0;
 };

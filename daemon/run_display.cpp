@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <ostream>
 
+#include "daemon/metrics.h"
 #include "daemon/rotation.h"
 #include "daemon/run_schedule.h"
 #include "daemon/run_tables.h"
@@ -45,6 +46,7 @@ Display::Display(std::unique_ptr<Renderer> renderer, bool overlay)
 
 void Display::touched(std::int64_t t_us) {
   last_input_us_ = t_us;
+  if (unshown_input_us_ < 0) unshown_input_us_ = t_us;
   dirty_ = true;
 }
 
@@ -124,11 +126,17 @@ void Display::frame(Tables& tables) {
   if (black_) dirty_ = true;  // woken
   black_ = false;
   if (!dirty_ && tables.at_rest()) return;
-  tables.advance_to(monotonic_us());
+  const std::int64_t start = monotonic_us();
+  tables.advance_to(start);
   draw(tables);
-  renderer_->present();  // waits for vsync on a real display
+  const bool shown = renderer_->present();  // waits for vsync on a real display
   last_draw_us_ = monotonic_us();
   dirty_ = false;
+  if (!metrics_) return;
+  if (!shown) metrics_->error("present");
+  metrics_->frame_presented(static_cast<double>(last_draw_us_ - start) / 1e6);
+  if (unshown_input_us_ >= 0) metrics_->input_to_present(static_cast<double>(last_draw_us_ - unshown_input_us_) / 1e6);
+  unshown_input_us_ = -1;
 }
 
 void Display::draw(Tables& tables) {

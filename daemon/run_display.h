@@ -22,6 +22,7 @@ union SDL_Event;
 
 namespace fandeck {
 
+class Metrics;
 class Schedule;
 class Tables;
 
@@ -42,6 +43,8 @@ class Display {
   bool pump(Tables& tables);
   // Draws and presents if something changed or the fan moves.
   void frame(Tables& tables);
+  // Frames, frame times and input-to-present latency counted into `metrics`.
+  void report_to(Metrics& metrics) { metrics_ = &metrics; }
   // A snapshot with nothing in sight: the backdrop alone (blank, calibrate).
   static FanSnapshot nothing();
   // Draws the tables now and saves the canvas as PNG.
@@ -62,6 +65,8 @@ class Display {
   bool mouse_down_ = false;
   int reorient_next_ = 0;  // the `r` key steps through the blades
   std::int64_t last_draw_us_ = 0, last_input_us_ = 0;
+  std::int64_t unshown_input_us_ = -1;  // the oldest touch not yet presented
+  Metrics* metrics_ = nullptr;
   double fps_ = 60;  // smoothed, for the overlay
 };
 

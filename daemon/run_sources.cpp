@@ -5,6 +5,7 @@
 
 #include "daemon/evdev_source.h"
 #include "daemon/libinput_seat.h"
+#include "daemon/metrics.h"
 #include "daemon/run_schedule.h"
 #include "daemon/run_tables.h"
 
@@ -55,6 +56,9 @@ void Sources::retry(std::int64_t now) {
 
 void Sources::watch(Schedule& schedule) {
   retry(schedule.now());
+  const bool connected = touch_ && touch_->connected();
+  if (metrics_ && connected != was_connected_) connected ? metrics_->touchscreen_added() : metrics_->touchscreen_removed();
+  was_connected_ = connected;
   // A seat's descriptor also reports hot-plug; an unplugged node's only errors.
   const bool listening = touch_ && (touch_->connected() || settings_.backend == TouchBackend::libinput);
   slot_ = listening ? schedule.watch(touch_->fd()) : -1;

@@ -13,6 +13,7 @@
 
 namespace fandeck {
 
+class Metrics;
 class Schedule;
 class Tables;
 
@@ -29,6 +30,8 @@ class Sources {
   // Reads whatever is ready and feeds it to the tables. Returns the last
   // frame's time (the kernel's stamp, CLOCK_MONOTONIC), or -1 for none.
   std::int64_t dispatch(const Schedule& schedule, Tables& tables);
+  // Touchscreens appearing and going away counted into `metrics`.
+  void report_to(Metrics& metrics) { metrics_ = &metrics; }
 
  private:
   void retry(std::int64_t now_us);
@@ -40,6 +43,8 @@ class Sources {
   bool said_waiting_ = false;
   int slot_ = -1;
   std::vector<TouchFrame> frames_;
+  bool was_connected_ = false;
+  Metrics* metrics_ = nullptr;
 };
 
 }  // namespace fandeck

@@ -2,6 +2,7 @@
 
 #include <ostream>
 
+#include "daemon/metrics.h"
 #include "daemon/mt_decoder.h"
 #include "daemon/recording.h"
 #include "daemon/run_schedule.h"
@@ -35,6 +36,9 @@ void Tables::advance_to(std::int64_t now_us) {
 }
 
 void Tables::feed(const TouchFrame& frame) {
+  if (metrics_)
+    for (const Contact& c : frame.contacts)
+      if (c.state == ContactState::down && !c.palm) metrics_->touch_down();
   TouchFrame kept = attract_->touch(frame, *table_);
   if (kept.contacts.empty() && !frame.contacts.empty()) return;  // it only woke the table
   table_->feed(kept);

@@ -17,6 +17,7 @@
 
 namespace fandeck {
 
+class Metrics;
 class Schedule;
 
 class Tables {
@@ -49,6 +50,8 @@ class Tables {
   // logged and the running configuration kept. Returns the error, or "".
   std::string reload();
 
+  // Touches counted into `metrics` (a person's, not the attract loop's).
+  void report_to(Metrics& metrics) { metrics_ = &metrics; }
   // Every gesture of every table (the control socket's `subscribe`).
   void on_gesture(std::function<void(const Gesture&)> f) { table_->on_gesture = std::move(f); }
 
@@ -65,6 +68,7 @@ class Tables {
   int rotation_;
   std::unique_ptr<Table> table_;
   std::unique_ptr<Attract> attract_;
+  Metrics* metrics_ = nullptr;
 };
 
 }  // namespace fandeck

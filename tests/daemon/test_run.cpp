@@ -13,6 +13,9 @@
 #include <sstream>
 #include <thread>
 
+#include "tests/kiosk/prometheus_reader.h"
+#include "trace_util.h"
+
 using namespace std::chrono_literals;
 
 namespace {
@@ -47,12 +50,12 @@ std::string ask(const std::string& path, const std::string& line) {
 struct Daemon {
   pid_t pid = -1;
   std::string sock, log, config;
-  explicit Daemon(const std::string& tag) {
+  explicit Daemon(const std::string& tag, const std::string& extra_config = "") {
     const std::string base = "/tmp/fandeck-run-" + tag + "-" + std::to_string(::getpid());
     sock = base + ".sock";
     log = base + ".log";
     config = base + ".toml";
-    std::ofstream(config) << "[display]\nwidth = 640\nheight = 400\nfullscreen = false\n";
+    std::ofstream(config) << "[display]\nwidth = 640\nheight = 400\nfullscreen = false\n" << extra_config;
     pid = fork();
     if (pid == 0) {
       setenv("SDL_VIDEODRIVER", "offscreen", 1);
@@ -135,4 +138,24 @@ TEST_CASE("fandeck run: SIGHUP with a bad file keeps the running configuration; 
   CHECK(WIFEXITED(status));
   CHECK(WEXITSTATUS(status) == 0);
   CHECK(::access(d.sock.c_str(), F_OK) != 0);  // the socket is gone
+}
+
+TEST_CASE("fandeck ctl metrics prints the Prometheus text format; [kiosk] metrics_file holds the same") {
+  const std::string prom = "/tmp/fandeck-run-metrics-" + std::to_string(::getpid()) + ".prom";
+  Daemon d("metrics", "[kiosk]\nmetrics_file = \"" + prom + "\"\n");
+  REQUIRE(::access(d.sock.c_str(), F_OK) == 0);
+  auto r = fandeck::test::run(std::string(FANDECK_BIN) + " ctl --control " + d.sock + " metrics");
+  REQUIRE(r.status == 0);
+  const auto e = fandeck::test::read_exposition(r.out);
+  CHECK(e.value("fandeck_frames_presented_total") >= 1);  // the first frame
+  CHECK(e.value("fandeck_frame_seconds_count") == e.value("fandeck_frames_presented_total"));
+  CHECK(e.value("fandeck_config_reloads_total{result=\"applied\"}") == 0);
+  CHECK(e.types.at("fandeck_input_to_present_seconds") == "histogram");
+  CHECK(e.value("fandeck_uptime_seconds") >= 0);
+  ask(d.sock, "state");  // the round that answered metrics has written the file by now
+  std::ifstream in(prom);
+  std::stringstream file;
+  file << in.rdbuf();
+  CHECK(fandeck::test::read_exposition(file.str()).value("fandeck_frames_presented_total") >= 1);
+  std::remove(prom.c_str());
 }
