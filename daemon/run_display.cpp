@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <ostream>
 
+#include "daemon/metrics.h"
 #include "daemon/rotation.h"
 #include "daemon/run_schedule.h"
 #include "daemon/run_tables.h"
@@ -126,13 +127,19 @@ void Display::frame(Tables& tables) {
   if (black_) dirty_ = true;  // woken
   black_ = false;
   if (!dirty_ && tables.at_rest()) return;
-  tables.advance_to(monotonic_us());
+  const std::int64_t start = monotonic_us();
+  tables.advance_to(start);
   draw(tables);
-  renderer_->present();  // waits for vsync on a real display
+  const bool shown = renderer_->present();  // waits for vsync on a real display
   last_draw_us_ = monotonic_us();
-  if (oldest_input_us_) latency_.record(static_cast<double>(last_draw_us_ - oldest_input_us_) / 1000.0);
+  const std::int64_t input_us = oldest_input_us_;
   oldest_input_us_ = 0;
   dirty_ = false;
+  if (input_us) latency_.record(static_cast<double>(last_draw_us_ - input_us) / 1000.0);
+  if (!metrics_) return;
+  if (!shown) metrics_->error("present");
+  metrics_->frame_presented(static_cast<double>(last_draw_us_ - start) / 1e6);
+  if (input_us) metrics_->input_to_present(static_cast<double>(last_draw_us_ - input_us) / 1e6);
 }
 
 void Display::draw(Tables& tables) {
@@ -150,19 +157,23 @@ void Display::draw(Tables& tables) {
   renderer_->draw(fan, &ov);
 }
 
+FanSnapshot Display::nothing() {
+  FanSnapshot s;  // no blade, and the cover far off any canvas
+  s.cover.attached = false;
+  s.cover.pivot = {-1e5f, -1e5f};
+  s.cover.tip = {-1e5f + 1, -1e5f};
+  s.cover.width_px = 1;
+  return s;
+}
+
 void Display::draw_black() {
-  // Nothing but a black backdrop: no blade, and the cover far off the canvas.
+  // Nothing but a black backdrop.
   Style black = upright_;
   black.background_top = black.background_bottom = Colour{0, 0, 0};
   black.vignette = 0;
   black.shadow_alpha = 0;
   renderer_->style() = black;
-  FanSnapshot nothing;
-  nothing.cover.attached = false;
-  nothing.cover.pivot = {-1e5f, -1e5f};
-  nothing.cover.tip = {-1e5f + 1, -1e5f};
-  nothing.cover.width_px = 1;
-  renderer_->draw(nothing);
+  renderer_->draw(nothing());
   renderer_->present();
   black_ = true;
   dirty_ = false;

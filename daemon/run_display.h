@@ -23,6 +23,7 @@ union SDL_Event;
 
 namespace fandeck {
 
+class Metrics;
 class Schedule;
 class Tables;
 
@@ -47,6 +48,10 @@ class Display {
   bool pump(Tables& tables);
   // Draws and presents if something changed or the fan moves.
   void frame(Tables& tables);
+  // Frames, frame times and input-to-present latency counted into `metrics`.
+  void report_to(Metrics& metrics) { metrics_ = &metrics; }
+  // A snapshot with nothing in sight: the backdrop alone (blank, calibrate).
+  static FanSnapshot nothing();
   // Draws the tables now and saves the canvas as PNG.
   bool screenshot(Tables& tables, const std::string& path, std::string* why);
 
@@ -67,6 +72,7 @@ class Display {
   std::int64_t last_draw_us_ = 0;
   std::int64_t oldest_input_us_ = 0;  // the oldest touch not yet presented; 0: none
   PresentLatency latency_;
+  Metrics* metrics_ = nullptr;
   double fps_ = 60;  // smoothed, for the overlay
 };
 

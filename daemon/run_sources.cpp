@@ -5,6 +5,7 @@
 
 #include "daemon/evdev_source.h"
 #include "daemon/libinput_seat.h"
+#include "daemon/metrics.h"
 #include "daemon/run_schedule.h"
 #include "daemon/run_tables.h"
 
@@ -13,6 +14,8 @@ namespace fandeck {
 namespace {
 
 constexpr std::int64_t retry_device_us = 1'000'000;
+
+}  // namespace
 
 std::unique_ptr<TouchSource> open_touch(const TouchSettings& t, std::ostream& log) {
   try {
@@ -26,8 +29,6 @@ std::unique_ptr<TouchSource> open_touch(const TouchSettings& t, std::ostream& lo
     return nullptr;
   }
 }
-
-}  // namespace
 
 Sources::Sources(const TouchSettings& settings, std::ostream& log) : settings_(settings), log_(log) {
   touch_ = open_touch(settings_, log_);
@@ -55,6 +56,9 @@ void Sources::retry(std::int64_t now) {
 
 void Sources::watch(Schedule& schedule) {
   retry(schedule.now());
+  const bool connected = touch_ && touch_->connected();
+  if (metrics_ && connected != was_connected_) connected ? metrics_->touchscreen_added() : metrics_->touchscreen_removed();
+  was_connected_ = connected;
   // A seat's descriptor also reports hot-plug; an unplugged node's only errors.
   const bool listening = touch_ && (touch_->connected() || settings_.backend == TouchBackend::libinput);
   slot_ = listening ? schedule.watch(touch_->fd()) : -1;
