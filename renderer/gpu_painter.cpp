@@ -91,7 +91,9 @@ void GpuPainter::draw_background(int w, int h) {
 
 const Layer* GpuPainter::body(const DrawItem& it) {
   const int wq = quantise(it.shape.tip_width()), lq = quantise(it.shape.length());
-  const bool flipped = it.shape.axis().x < -1e-4f;
+  // As paint_label decides; the layer is then painted reading along its own +x.
+  const glm::vec2 a = it.shape.axis(), rr = style_.reading_right;
+  const bool flipped = a.x * rr.x + a.y * rr.y < -1e-4f;
   const Colour fill = item_fill(style_, it);
   const std::uint32_t colour = pack_rgb(fill);
   const std::uint64_t key = shape_key(wq, lq) << 24 ^ static_cast<std::uint64_t>(it.blade->id & 0x3FFFFF) << 2 ^
@@ -103,9 +105,11 @@ const Layer* GpuPainter::body(const DrawItem& it) {
   const glm::vec2 origin{flipped ? w - (r + kPad) : r + kPad, h / 2.0f};
   const BladeShape s = local_shape(wq, lq, style_.pivot_width_ratio, origin, flipped);
   const Rim rim{style_.cover_rim_inset_px, style_.cover_rim, style_.cover_rim_alpha};
+  Style local = style_;
+  local.reading_right = {1, 0};
   bake_premultiplied(w, h, [&](Canvas& c) {
-    paint_body(c, s, fill, style_, it.cover ? &rim : nullptr);
-    paint_label(c, text_, style_, s, it.blade->label, fill, it.cover);
+    paint_body(c, s, fill, local, it.cover ? &rim : nullptr);
+    paint_label(c, text_, local, s, it.blade->label, fill, it.cover);
   }, pixels_);
   Layer l = make(w, h, origin, s.axis(), pixels_);
   l.colour = colour, l.label = it.blade->label;

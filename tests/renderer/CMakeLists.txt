@@ -14,4 +14,4 @@ catch_discover_tests(test-renderer-gpu TEST_PREFIX "test-renderer-gpu: "
 find_package(nlohmann_json 3 REQUIRED)
 fandeck_add_test(test-present
   SOURCES test_idle_frames.cpp
-  LIBS nlohmann_json::nlohmann_json)
+  LIBS nlohmann_json::nlohmann_json fandeck_daemon)

@@ -1,7 +1,8 @@
 // `fandeck run` draws only when something changed: at rest, with nobody
 // touching it and only questions on the control socket, it presents no
 // frame; a command that moves the fan presents frames again. Frames are
-// counted by the daemon (`ctl state` "frames_presented"), not timed.
+// counted by the daemon (`ctl state` "frames_presented"), not timed. And
+// the latency histogram those frames feed.
 #include <signal.h>
 #include <sys/socket.h>
 #include <sys/un.h>
@@ -15,6 +16,8 @@
 
 #include <catch2/catch.hpp>
 #include <nlohmann/json.hpp>
+
+#include "daemon/present_latency.h"
 
 using namespace std::chrono_literals;
 
@@ -90,4 +93,17 @@ TEST_CASE("fandeck run presents no frame at rest, and frames again when a comman
   waitpid(pid, &st, 0);
   CHECK(WIFEXITED(st));
   std::remove(config.c_str()), std::remove(log.c_str());
+}
+
+TEST_CASE("Present latency keeps p50 and p99 of its samples to a quarter millisecond") {
+  fandeck::PresentLatency l;
+  CHECK(l.p50() < 0);  // nothing presented yet: unknown
+  for (int i = 0; i < 98; ++i) l.record(4.1);
+  l.record(30.0), l.record(250.0);  // one slow frame, one beyond the histogram
+  CHECK(l.count() == 100);
+  CHECK(l.p50() == Approx(4.125));
+  CHECK(l.p99() == Approx(30.125));
+  CHECK(l.quantile(1.0) == Approx(199.875));  // the last bucket holds everything later
+  l.record(-3);  // a clock step back counts as no latency
+  CHECK(l.buckets()[0] == 1);
 }

@@ -98,6 +98,10 @@ TEST_CASE("The GPU path draws the CPU's picture on key frames of the tour", "[gp
     check_same(*cpu, *gpu, table.snapshot(), nullptr, "tour-" + std::to_string(k));
     if (k == keys[2]) check_same(*cpu, *gpu, table.snapshot(), &ov, "tour-overlay-" + std::to_string(k));
   }
+  // A panel turned a quarter: labels read along the output's y (as
+  // daemon/rotation.h sets it), on both paths alike.
+  cpu->style().reading_right = gpu->style().reading_right = {0, 1};
+  check_same(*cpu, *gpu, table.snapshot(), nullptr, "tour-reading-down");
 }
 
 // bench-render's worst case: 109 blades, every edge visible, at 4K. Edges
