@@ -92,7 +92,9 @@ ControlServer::ControlServer(std::string path, ControlLimits limits)
     // Fails harmlessly (EPERM) when we are not in that group; the mode still applies.
     [[maybe_unused]] int r = chown(path_.c_str(), static_cast<uid_t>(-1), found->gr_gid);
   }
-  if (listen(listen_fd_, 16) != 0) give_up("listen");
+  // A crowd connecting at once waits in the kernel's queue, not refused
+  // there: each is accepted and answered (or told "too many clients").
+  if (listen(listen_fd_, SOMAXCONN) != 0) give_up("listen");
 }
 
 ControlServer::~ControlServer() {
@@ -122,7 +124,8 @@ std::vector<pollfd> ControlServer::poll_fds() const {
 }
 
 void ControlServer::accept_clients(std::int64_t now_ms) {
-  for (;;) {
+  // Bounded per wake-up: a connection storm must not keep the loop from drawing.
+  for (int n = 0; n < 256; ++n) {
     const int fd = accept4(listen_fd_, nullptr, nullptr, SOCK_NONBLOCK | SOCK_CLOEXEC);
     if (fd < 0) return;  // EAGAIN, or a client that vanished before we got to it
     if (clients_.size() >= limits_.max_clients) {

@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <new>
 
 namespace fandeck {
 
@@ -52,9 +53,12 @@ Recording read_recording(const std::string& path, const std::string& desc_path) 
   if (!ec && size > max_recording_bytes)
     throw InputError(path, "too large for a recording (" + std::to_string(size >> 20) + " MiB; at most " +
                                std::to_string(max_recording_bytes >> 20) + " MiB)");
-  if (desc_path.empty() && looks_like_libinput_record(path))
-    return read_libinput_record(path);
-  return read_evemu(path, desc_path);
+  try {
+    if (desc_path.empty() && looks_like_libinput_record(path)) return read_libinput_record(path);
+    return read_evemu(path, desc_path);
+  } catch (const std::bad_alloc&) {  // within the cap, but not within this process' memory
+    throw InputError(path, "out of memory reading the recording (more than this process may use)");
+  }
 }
 
 }  // namespace fandeck

@@ -46,7 +46,7 @@ bool round(Schedule& schedule, Sources& sources, Tables& tables, Display& displa
   bool running = control.dispatch(schedule);
   running = display.pump(tables) && running;
   display.frame(tables);
-  return running;
+  return running && display.lost().empty();
 }
 
 }  // namespace
@@ -83,6 +83,10 @@ int run(const RunOptions& o, std::ostream& log) {
     running = round(schedule, sources, tables, *display, control);
   }
   control.notify().stopping();
+  if (!display->lost().empty()) {
+    log << "fandeck: display lost (" << display->lost() << "); exiting so that systemd starts us again\n";
+    return exit_failure;
+  }
   log << "fandeck: stopping\n";
   return exit_ok;
 }

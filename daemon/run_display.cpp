@@ -64,6 +64,16 @@ bool Display::pump(Tables& tables) {
           tables.resize(renderer_->width(), renderer_->height());
         dirty_ = true;
         break;
+      case SDL_RENDER_DEVICE_RESET:
+        lost_ = "the render device was reset";
+        running = false;
+        break;
+      case SDL_DISPLAYEVENT:
+        if (ev.display.event == SDL_DISPLAYEVENT_DISCONNECTED && ev.display.display == 0) {
+          lost_ = "the display was disconnected";
+          running = false;
+        }
+        break;
       case SDL_KEYDOWN:
         if (!key(ev.key.keysym.sym, tables)) running = false;
         break;
@@ -120,7 +130,11 @@ void Display::frame(Tables& tables) {
   if (!dirty_ && tables.at_rest()) return;
   tables.advance_to(monotonic_us());
   draw(tables);
-  renderer_->present();  // waits for vsync on a real display
+  if (!lost_.empty()) return;
+  if (!renderer_->present()) {  // waits for vsync on a real display
+    lost_ = std::string("presenting a frame failed: ") + SDL_GetError();
+    return;
+  }
   last_draw_us_ = monotonic_us();
   dirty_ = false;
 }

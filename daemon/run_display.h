@@ -44,6 +44,10 @@ class Display {
   void frame(Tables& tables);
   // Draws the tables now and saves the canvas as PNG.
   bool screenshot(Tables& tables, const std::string& path, std::string* why);
+  // Why the display is gone (a failed present, SDL's render device reset
+  // or display disconnected), "" while it is there. The loop then ends
+  // with exit 1, so systemd restarts us on a fresh display.
+  const std::string& lost() const { return lost_; }
 
  private:
   Display(std::unique_ptr<Renderer> renderer, bool overlay);
@@ -59,6 +63,7 @@ class Display {
   int reorient_next_ = 0;  // the `r` key steps through the blades
   std::int64_t last_draw_us_ = 0, last_input_us_ = 0;
   double fps_ = 60;  // smoothed, for the overlay
+  std::string lost_;
 };
 
 }  // namespace fandeck

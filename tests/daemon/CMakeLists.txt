@@ -13,5 +13,5 @@ set_tests_properties(test-live-sources PROPERTIES SKIP_REGULAR_EXPRESSION "SKIP:
 
 # Hostile input: files that once crashed, hung or ballooned, written by the tests.
 fandeck_add_test(test-hostile
-  SOURCES trace_util.cpp test_hostile.cpp test_bounded.cpp
+  SOURCES trace_util.cpp test_hostile.cpp test_bounded.cpp test_faults.cpp
   LIBS fandeck_daemon)
