@@ -67,6 +67,16 @@ bool Display::pump(Tables& tables) {
           tables.resize(renderer_->width(), renderer_->height());
         dirty_ = true;
         break;
+      case SDL_RENDER_DEVICE_RESET:
+        lost_ = "the render device was reset";
+        running = false;
+        break;
+      case SDL_DISPLAYEVENT:
+        if (ev.display.event == SDL_DISPLAYEVENT_DISCONNECTED && ev.display.display == 0) {
+          lost_ = "the display was disconnected";
+          running = false;
+        }
+        break;
       case SDL_KEYDOWN:
         if (!key(ev.key.keysym.sym, tables)) running = false;
         break;
@@ -130,14 +140,18 @@ void Display::frame(Tables& tables) {
   const std::int64_t start = monotonic_us();
   tables.advance_to(start);
   draw(tables);
-  const bool shown = renderer_->present();  // waits for vsync on a real display
+  if (!lost_.empty()) return;
+  if (!renderer_->present()) {  // waits for vsync on a real display
+    lost_ = std::string("presenting a frame failed: ") + SDL_GetError();
+    if (metrics_) metrics_->error("present");
+    return;
+  }
   last_draw_us_ = monotonic_us();
   const std::int64_t input_us = oldest_input_us_;
   oldest_input_us_ = 0;
   dirty_ = false;
   if (input_us) latency_.record(static_cast<double>(last_draw_us_ - input_us) / 1000.0);
   if (!metrics_) return;
-  if (!shown) metrics_->error("present");
   metrics_->frame_presented(static_cast<double>(last_draw_us_ - start) / 1e6);
   if (input_us) metrics_->input_to_present(static_cast<double>(last_draw_us_ - input_us) / 1e6);
 }

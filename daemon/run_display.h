@@ -54,6 +54,10 @@ class Display {
   static FanSnapshot nothing();
   // Draws the tables now and saves the canvas as PNG.
   bool screenshot(Tables& tables, const std::string& path, std::string* why);
+  // Why the display is gone (a failed present, SDL's render device reset
+  // or display disconnected), "" while it is there. The loop then ends
+  // with exit 1, so systemd restarts us on a fresh display.
+  const std::string& lost() const { return lost_; }
 
  private:
   Display(std::unique_ptr<Renderer> renderer, bool overlay);
@@ -74,6 +78,7 @@ class Display {
   PresentLatency latency_;
   Metrics* metrics_ = nullptr;
   double fps_ = 60;  // smoothed, for the overlay
+  std::string lost_;
 };
 
 }  // namespace fandeck
