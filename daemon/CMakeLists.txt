@@ -4,6 +4,7 @@ pkg_check_modules(LIBEVDEV REQUIRED IMPORTED_TARGET libevdev)
 pkg_check_modules(LIBINPUT REQUIRED IMPORTED_TARGET libinput)
 pkg_check_modules(LIBUDEV REQUIRED IMPORTED_TARGET libudev)
 pkg_check_modules(MTDEV REQUIRED IMPORTED_TARGET mtdev)
+pkg_check_modules(LIBLO REQUIRED IMPORTED_TARGET liblo)
 pkg_check_modules(LIBSYSTEMD REQUIRED IMPORTED_TARGET libsystemd)
 find_package(yaml-cpp REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
@@ -34,6 +35,7 @@ add_library(fandeck_daemon STATIC
   calibrate.cpp
   calibrate_live.cpp
   metrics.cpp
+  tuio.cpp
   settings.cpp
   snapshot_json.cpp
   replay.cpp
@@ -49,7 +51,7 @@ target_include_directories(fandeck_daemon PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(fandeck_daemon PUBLIC
   fandeck_gestures fandeck_physics fandeck_renderer
   PkgConfig::LIBEVDEV PkgConfig::LIBINPUT PkgConfig::LIBUDEV PkgConfig::MTDEV
-  PkgConfig::LIBSYSTEMD yaml-cpp nlohmann_json::nlohmann_json CLI11::CLI11 prometheus-cpp::core)
+  PkgConfig::LIBSYSTEMD yaml-cpp nlohmann_json::nlohmann_json CLI11::CLI11 prometheus-cpp::core PkgConfig::LIBLO)
 
 # The bundled tour recording for `fandeck demo`: found in the source tree
 # when run from a build, under <datadir>/fandeck once installed.
@@ -57,7 +59,7 @@ target_compile_definitions(fandeck_daemon PRIVATE
   FANDECK_VERSION="${PROJECT_VERSION}"
   FANDECK_SOURCE_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
   FANDECK_INSTALLED_DATA="${CMAKE_INSTALL_FULL_DATADIR}/fandeck")
-install(FILES data/tour.yml DESTINATION ${CMAKE_INSTALL_DATADIR}/fandeck)
+install(FILES data/tour.yml fandeck-tuio.conf DESTINATION ${CMAKE_INSTALL_DATADIR}/fandeck)
 
 add_executable(fandeck main.cpp)
 target_link_libraries(fandeck PRIVATE fandeck_daemon)

@@ -67,6 +67,7 @@ void add_pipeline_commands(CLI::App& app, int* result) {
   p->add_option("--screenshot", rp.screenshot, "save the last frame as PNG");
   p->add_option("--frames-dir", rp.frames_dir, "save every frame as PNG into DIR");
   p->add_option("--dump-state", rp.dump_state, "write the fan's final state as JSON");
+  p->add_option("--tuio", rp.tuio, "also send every touch frame as TUIO 1.1 to HOST:PORT (UDP)");
   static int rp_rotation = -1;
   add_rotation_option(p, rp_rotation);
   p->callback([result] {

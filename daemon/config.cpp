@@ -261,6 +261,7 @@ ConfigLoad parse_config(std::string_view text, const std::string& source_name) {
     read_touch(root, c.touch);
     read_control(root, c.control);
     read_kiosk(root, c.kiosk);
+    read_tuio(root, c.tuio);
     root.finish();
     return ConfigLoad{std::move(c), {}};
   } catch (const toml::parse_error& e) {

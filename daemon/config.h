@@ -104,6 +104,12 @@ struct KioskSettings {
   bool operator==(const KioskSettings&) const = default;
 };
 
+// TUIO 1.1 out (OSC over UDP): off unless a target is set.
+struct TuioSettings {
+  std::string target;  // "host:port"; empty: no TUIO
+  bool operator==(const TuioSettings&) const = default;
+};
+
 struct Config {
   Catalogue catalogue;
   FanSettings fan;
@@ -112,6 +118,7 @@ struct Config {
   TouchSettings touch;
   ControlSettings control;
   KioskSettings kiosk;
+  TuioSettings tuio;
   bool operator==(const Config&) const = default;
 };
 

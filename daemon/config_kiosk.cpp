@@ -1,4 +1,4 @@
-// The kiosk's sections of fandeck.toml: [kiosk].
+// The kiosk's sections of fandeck.toml: [kiosk], [tuio].
 #include "daemon/config_reader.h"
 
 namespace fandeck::config_reader {
@@ -21,6 +21,21 @@ void read_kiosk(Section& root, KioskSettings& k) {
   absolute_path(s, "attract_recording", k.attract_recording);
   s.number("blank_after_s", k.blank_after_s, 0, week);
   absolute_path(s, "metrics_file", k.metrics_file);
+  s.finish();
+}
+
+void read_tuio(Section& root, TuioSettings& tu) {
+  const toml::table* t = root.table("tuio");
+  if (!t) return;
+  Section s(*t, "tuio");
+  if (s.string("target", tu.target) && !tu.target.empty()) {
+    const auto colon = tu.target.rfind(':');
+    const std::string port = colon == std::string::npos ? "" : tu.target.substr(colon + 1);
+    const bool number = !port.empty() && port.size() <= 5 && port.find_first_not_of("0123456789") == std::string::npos;
+    if (colon == 0 || !number || std::stoi(port) < 1 || std::stoi(port) > 65535)
+      throw Fault{s.line("target"), "tuio.target: expected \"host:port\" with a port from 1 to 65535, got \"" +
+                                        tu.target.substr(0, 64) + "\""};
+  }
   s.finish();
 }
 

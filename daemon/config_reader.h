@@ -147,5 +147,6 @@ class Section {
 
 // The kiosk's own sections (config_kiosk.cpp).
 void read_kiosk(Section& root, KioskSettings& k);
+void read_tuio(Section& root, TuioSettings& t);
 
 }  // namespace fandeck::config_reader

@@ -14,6 +14,7 @@
 #include "daemon/settings.h"
 #include "daemon/snapshot_json.h"
 #include "daemon/table.h"
+#include "daemon/tuio.h"
 #include "renderer/renderer.h"
 
 namespace fandeck {
@@ -43,6 +44,17 @@ int replay(const ReplayOptions& o, std::ostream& out, std::ostream& err) {
   if (rec.damage) err << *rec.damage << " (replaying the events before it)\n";
 
   Table table(table_options(o.config, o.width, o.height));
+  std::unique_ptr<TuioSender> tuio;
+  try {
+    if (!o.tuio.empty()) tuio = std::make_unique<TuioSender>(o.tuio);
+  } catch (const std::exception& e) {
+    err << "--tuio: " << e.what() << '\n';
+    return exit_bad_input;
+  }
+  auto feed = [&](const TouchFrame& f) {
+    table.feed(f);
+    if (tuio) tuio->send(f, [&](const Contact& c) { return table.normalised(c.nx, c.ny); });
+  };
   std::unique_ptr<Renderer> renderer;
   const bool draws = !o.headless || !o.screenshot.empty() || !o.frames_dir.empty();
   if (draws) {
@@ -77,7 +89,7 @@ int replay(const ReplayOptions& o, std::ostream& out, std::ostream& err) {
   table.advance_to(t0);
   for (std::int64_t t = t0;; t += frame_us) {
     const std::int64_t target = o.until_rest ? t : std::min(t, t_end);
-    while (next < frames.size() && frames[next].t_us <= target) table.feed(frames[next++]);
+    while (next < frames.size() && frames[next].t_us <= target) feed(frames[next++]);
     table.advance_to(target);
     const bool done = target >= t_end && (!o.until_rest || table.at_rest() || target - t_end > 60'000'000);
     if (renderer && (!o.frames_dir.empty() || !o.headless || done)) {

@@ -24,6 +24,7 @@ struct ReplayOptions {
   std::string screenshot;    // PNG of the last frame
   std::string frames_dir;    // one PNG per frame
   std::string dump_state;    // JSON snapshot at the end
+  std::string tuio;          // "host:port": every frame out as TUIO 1.1 too
 };
 
 // Returns an exit code; errors go to `err` as "path:line: reason".

@@ -12,7 +12,18 @@ namespace fandeck {
 
 Tables::Tables(LiveConfig& config, int width, int height, int rotation, std::ostream& log)
     : config_(config), log_(log), width_(width), height_(height), rotation_(rotation),
-      table_(std::make_unique<Table>(options(config.current()))), attract_(attract(config.current().kiosk)) {}
+      table_(std::make_unique<Table>(options(config.current()))), attract_(attract(config.current().kiosk)),
+      tuio_(tuio(config.current().tuio)) {}
+
+std::unique_ptr<TuioSender> Tables::tuio(const TuioSettings& t) const {
+  if (t.target.empty()) return nullptr;
+  try {
+    return std::make_unique<TuioSender>(t.target);
+  } catch (const std::exception& e) {
+    log_ << "fandeck: tuio.target: " << e.what() << " (no TUIO)\n";
+    return nullptr;
+  }
+}
 
 std::unique_ptr<Attract> Tables::attract(const KioskSettings& k) const {
   std::vector<TouchFrame> loop;
@@ -42,6 +53,7 @@ void Tables::feed(const TouchFrame& frame) {
   TouchFrame kept = attract_->touch(frame, *table_);
   if (kept.contacts.empty() && !frame.contacts.empty()) return;  // it only woke the table
   table_->feed(kept);
+  if (tuio_) tuio_->send(kept, [this](const Contact& c) { return table_->normalised(c.nx, c.ny); });
 }
 
 TableOptions Tables::options(const Config& config) const {
@@ -76,6 +88,7 @@ std::string Tables::reload() {
 void Tables::apply(const Config& config) {
   table_->reconfigure(options(config));
   attract_ = attract(config.kiosk);
+  tuio_ = tuio(config.tuio);
 }
 
 }  // namespace fandeck

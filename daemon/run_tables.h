@@ -14,6 +14,7 @@
 #include "daemon/attract.h"
 #include "daemon/config.h"
 #include "daemon/table.h"
+#include "daemon/tuio.h"
 
 namespace fandeck {
 
@@ -63,12 +64,14 @@ class Tables {
   std::ostream& log_;
   TableOptions options(const Config& config) const;
   std::unique_ptr<Attract> attract(const KioskSettings& k) const;
+  std::unique_ptr<TuioSender> tuio(const TuioSettings& t) const;
 
   int width_, height_;  // the output's pixels
   int rotation_;
   std::unique_ptr<Table> table_;
   std::unique_ptr<Attract> attract_;
   Metrics* metrics_ = nullptr;
+  std::unique_ptr<TuioSender> tuio_;  // touches out as TUIO 1.1, when [tuio] target is set
 };
 
 }  // namespace fandeck

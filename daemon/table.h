@@ -60,6 +60,12 @@ class Table {
   // The logical screen's new size.
   void resize(int width, int height);
   const TableOptions& options() const { return options_; }
+  // A panel position (normalised) on the upright screen, normalised: through
+  // the calibration and the rotation (what TUIO sends).
+  glm::vec2 normalised(double nx, double ny) const {
+    const glm::vec2 p = to_screen(nx, ny);
+    return {p.x / static_cast<float>(options_.width), p.y / static_cast<float>(options_.height)};
+  }
   // A reloaded configuration: the fan starts afresh with it (touches in
   // progress end; a reload is an operator's action, not a user's).
   void reconfigure(const TableOptions& options);

@@ -9,7 +9,7 @@ target_compile_definitions(test_kiosk PRIVATE FANDECK_TEST_VERSION="${PROJECT_VE
 
 find_program(FANDECK_SYSTEMD_ANALYZE systemd-analyze)
 set(unit ${PROJECT_BINARY_DIR}/daemon/fandeck.service)
-foreach(mode verify security)
+foreach(mode verify security tuio)
   add_test(NAME "kiosk: systemd-analyze ${mode}"
            COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/unit_check.sh ${mode}
                    "${FANDECK_SYSTEMD_ANALYZE}" ${unit} $<TARGET_FILE:fandeck>

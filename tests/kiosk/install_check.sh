@@ -10,7 +10,7 @@ DESTDIR="$stage" cmake --install "$build" > "$stage.log" 2>&1 || { cat "$stage.l
 
 for f in "$bindir/fandeck" "$unitdir/fandeck.service" "$sysusersdir/fandeck.conf" \
          "$rulesdir/70-fandeck.rules" "$sysconfdir/fandeck/fandeck.toml" \
-         "$prefix/share/fandeck/tour.yml"; do
+         "$prefix/share/fandeck/tour.yml" "$prefix/share/fandeck/fandeck-tuio.conf"; do
   [ -f "$stage$f" ] || fail "missing $f"
   echo "installed $f"
 done

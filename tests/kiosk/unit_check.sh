@@ -58,5 +58,24 @@ case $mode in
       exit 1
     fi
     ;;
-  *) echo "usage: $0 verify|security ANALYZE UNIT BINARY WORKDIR"; exit 2 ;;
+  tuio)
+    # The TUIO drop-in (next to the unit's source): the unit alone allows no
+    # IP; with the drop-in, Internet sockets and one address, and the unit
+    # still verifies silently.
+    dropin=$(dirname "$0")/../../daemon/fandeck-tuio.conf
+    alone=$("$analyze" security --offline=true "$work/unit/fandeck.service" 2>&1)
+    printf '%s\n' "$alone" | grep -q '✓ RestrictAddressFamilies=~AF_(INET|INET6)' \
+      || { echo "FAIL: the unit alone allows Internet sockets"; exit 1; }
+    mkdir -p "$work/unit/fandeck.service.d" && cp "$dropin" "$work/unit/fandeck.service.d/" || exit 1
+    with=$(SYSTEMD_UNIT_PATH="$work/unit:" "$analyze" security --offline=true fandeck.service 2>&1)
+    printf '%s\n' "$with" | grep -q '✗ RestrictAddressFamilies=~AF_(INET|INET6)' \
+      || { echo "FAIL: the drop-in does not allow Internet sockets"; printf '%s\n' "$with"; exit 1; }
+    printf '%s\n' "$with" | grep -q 'IP address allow list with non-localhost' \
+      || { echo "FAIL: the drop-in does not limit IP to an allow list"; exit 1; }
+    if ! (cd "$work/unit" && SYSTEMD_UNIT_PATH="$work/unit:" verify fandeck.service); then
+      echo "FAIL: the unit with the drop-in does not verify"; exit 1
+    fi
+    echo "OK: the TUIO drop-in opens Internet sockets to an allow list only"
+    ;;
+  *) echo "usage: $0 verify|security|tuio ANALYZE UNIT BINARY WORKDIR"; exit 2 ;;
 esac
