@@ -28,6 +28,34 @@ bool write_text(const std::string& path, const std::string& text, std::ostream& 
   return static_cast<bool>(f);
 }
 
+// The window or offscreen canvas (when anything is drawn) and --frames-dir.
+int open_output(const ReplayOptions& o, const Table& table, std::unique_ptr<Renderer>& renderer, std::ostream& err) {
+  const bool draws = !o.headless || !o.screenshot.empty() || !o.frames_dir.empty();
+  if (draws) {
+    RendererOptions ropt;
+    ropt.target = o.headless ? Target::offscreen : Target::window;
+    ropt.width = o.width;
+    ropt.height = o.height;
+    ropt.title = "fandeck replay: " + o.input.path;
+    std::string why;
+    renderer = Renderer::create(ropt, &why);
+    if (!renderer) {
+      err << "fandeck replay: cannot open the display: " << why << " (use --headless)\n";
+      return exit_failure;
+    }
+    renderer->style() = on_output(renderer->style(), table.options().rotation);
+  }
+  if (!o.frames_dir.empty()) {
+    std::error_code ec;
+    std::filesystem::create_directories(o.frames_dir, ec);
+    if (ec) {
+      err << o.frames_dir << ": " << ec.message() << '\n';
+      return exit_failure;
+    }
+  }
+  return exit_ok;
+}
+
 }  // namespace
 
 int replay(const ReplayOptions& o, std::ostream& out, std::ostream& err) {
@@ -56,29 +84,7 @@ int replay(const ReplayOptions& o, std::ostream& out, std::ostream& err) {
     if (tuio) tuio->send(f, [&](const Contact& c) { return table.normalised(c.nx, c.ny); });
   };
   std::unique_ptr<Renderer> renderer;
-  const bool draws = !o.headless || !o.screenshot.empty() || !o.frames_dir.empty();
-  if (draws) {
-    RendererOptions ropt;
-    ropt.target = o.headless ? Target::offscreen : Target::window;
-    ropt.width = o.width;
-    ropt.height = o.height;
-    ropt.title = "fandeck replay: " + o.input.path;
-    std::string why;
-    renderer = Renderer::create(ropt, &why);
-    if (!renderer) {
-      err << "fandeck replay: cannot open the display: " << why << " (use --headless)\n";
-      return exit_failure;
-    }
-    renderer->style() = on_output(renderer->style(), table.options().rotation);
-  }
-  if (!o.frames_dir.empty()) {
-    std::error_code ec;
-    std::filesystem::create_directories(o.frames_dir, ec);
-    if (ec) {
-      err << o.frames_dir << ": " << ec.message() << '\n';
-      return exit_failure;
-    }
-  }
+  if (const int failed = open_output(o, table, renderer, err); failed != exit_ok) return failed;
 
   // The recording's span: up to its last event, touch data or not.
   const std::int64_t t0 = rec.events.empty() ? 0 : rec.events.front().t_us;
