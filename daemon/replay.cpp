@@ -16,6 +16,7 @@
 #include "daemon/settings.h"
 #include "daemon/snapshot_json.h"
 #include "daemon/table.h"
+#include "daemon/tuio.h"
 #include "renderer/renderer.h"
 
 namespace fandeck {
@@ -29,23 +30,8 @@ bool write_text(const std::string& path, const std::string& text, std::ostream& 
   return static_cast<bool>(f);
 }
 
-}  // namespace
-
-int replay(const ReplayOptions& o, std::ostream& out, std::ostream& err) {
-  Recording rec;
-  std::vector<TouchFrame> frames;
-  try {
-    DecoderOptions dopt;
-    rec = open_recording(o.input, dopt);
-    frames = decode_all(rec.device, rec.events, dopt);
-  } catch (const InputError& e) {
-    err << e.what() << '\n';
-    return exit_bad_input;
-  }
-  if (rec.damage) err << *rec.damage << " (replaying the events before it)\n";
-
-  Table table(table_options(o.config, o.width, o.height));
-  std::unique_ptr<Renderer> renderer;
+// The window or offscreen canvas (when anything is drawn) and --frames-dir.
+int open_output(const ReplayOptions& o, const Table& table, std::unique_ptr<Renderer>& renderer, std::ostream& err) {
   const bool draws = !o.headless || !o.screenshot.empty() || !o.frames_dir.empty();
   if (draws) {
     RendererOptions ropt;
@@ -74,6 +60,38 @@ int replay(const ReplayOptions& o, std::ostream& out, std::ostream& err) {
       return exit_failure;
     }
   }
+  return exit_ok;
+}
+
+}  // namespace
+
+int replay(const ReplayOptions& o, std::ostream& out, std::ostream& err) {
+  Recording rec;
+  std::vector<TouchFrame> frames;
+  try {
+    DecoderOptions dopt;
+    rec = open_recording(o.input, dopt);
+    frames = decode_all(rec.device, rec.events, dopt);
+  } catch (const InputError& e) {
+    err << e.what() << '\n';
+    return exit_bad_input;
+  }
+  if (rec.damage) err << *rec.damage << " (replaying the events before it)\n";
+
+  Table table(table_options(o.config, o.width, o.height));
+  std::unique_ptr<TuioSender> tuio;
+  try {
+    if (!o.tuio.empty()) tuio = std::make_unique<TuioSender>(o.tuio);
+  } catch (const std::exception& e) {
+    err << "--tuio: " << e.what() << '\n';
+    return exit_bad_input;
+  }
+  auto feed = [&](const TouchFrame& f) {
+    table.feed(f);
+    if (tuio) tuio->send(f, [&](const Contact& c) { return table.normalised(c.nx, c.ny); });
+  };
+  std::unique_ptr<Renderer> renderer;
+  if (const int failed = open_output(o, table, renderer, err); failed != exit_ok) return failed;
 
   // The recording's span: up to its last event, touch data or not.
   const std::int64_t t0 = rec.events.empty() ? 0 : rec.events.front().t_us;
@@ -84,7 +102,7 @@ int replay(const ReplayOptions& o, std::ostream& out, std::ostream& err) {
   table.advance_to(t0);
   for (std::int64_t t = t0;; t += frame_us) {
     const std::int64_t target = o.until_rest ? t : std::min(t, t_end);
-    while (next < frames.size() && frames[next].t_us <= target) table.feed(frames[next++]);
+    while (next < frames.size() && frames[next].t_us <= target) feed(frames[next++]);
     table.advance_to(target);
     const bool done = target >= t_end && (!o.until_rest || table.at_rest() || target - t_end > 60'000'000);
     if (renderer && (!o.frames_dir.empty() || !o.headless || done)) {

@@ -25,6 +25,7 @@ struct ReplayOptions {
   std::string frames_dir;    // one PNG per frame
   std::string dump_state;    // JSON snapshot at the end
   std::string renderer;      // "gpu", "cpu", "auto"; empty: [display] renderer
+  std::string tuio;          // "host:port": every frame out as TUIO 1.1 too
 };
 
 // Returns an exit code; errors go to `err` as "path:line: reason".
