@@ -54,7 +54,13 @@ std::unique_ptr<Renderer> Renderer::create(const RendererOptions& options, std::
 
   if (options.backend != Backend::cpu) {
     std::string why;
+#if defined(__SANITIZE_ADDRESS__)
+    // Mesa's GL drivers leak at exit (from modules already unloaded, so no
+    // suppression can name them) and LeakSanitizer would fail every run.
+    why = "sanitizer build: the GL driver's leaks would fail LeakSanitizer";
+#else
     if (r->open_gpu(&why)) return r;
+#endif
     if (options.backend == Backend::gpu) {
       set_error(error, "GPU renderer: " + why);
       return nullptr;
