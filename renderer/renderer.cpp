@@ -14,6 +14,19 @@
 namespace fandeck {
 
 namespace {
+// Mesa's GL drivers leak at exit, from modules already unloaded (so no
+// suppression can name them), and LeakSanitizer would fail every run:
+// sanitizer builds never load them and draw on the CPU into SDL's software
+// renderer.
+#if defined(__SANITIZE_ADDRESS__)
+constexpr bool kSanitized = true;
+#else
+constexpr bool kSanitized = false;
+#endif
+}  // namespace
+
+
+namespace {
 
 void set_error(std::string* error, std::string what) {
   if (error) *error = std::move(what);
@@ -54,13 +67,10 @@ std::unique_ptr<Renderer> Renderer::create(const RendererOptions& options, std::
 
   if (options.backend != Backend::cpu) {
     std::string why;
-#if defined(__SANITIZE_ADDRESS__)
-    // Mesa's GL drivers leak at exit (from modules already unloaded, so no
-    // suppression can name them) and LeakSanitizer would fail every run.
-    why = "sanitizer build: the GL driver's leaks would fail LeakSanitizer";
-#else
-    if (r->open_gpu(&why)) return r;
-#endif
+    if (kSanitized)
+      why = "sanitizer build: the GL driver's leaks would fail LeakSanitizer";
+    else if (r->open_gpu(&why))
+      return r;
     if (options.backend == Backend::gpu) {
       set_error(error, "GPU renderer: " + why);
       return nullptr;
@@ -89,7 +99,7 @@ std::unique_ptr<Renderer> Renderer::create(const RendererOptions& options, std::
 bool Renderer::open_window(std::string* error) {
   // Software means no GPU at all: otherwise SDL may open an OpenGL context
   // just to decide how to back the window surface.
-  if (options_.software) SDL_SetHint(SDL_HINT_FRAMEBUFFER_ACCELERATION, "0");
+  if (options_.software || kSanitized) SDL_SetHint(SDL_HINT_FRAMEBUFFER_ACCELERATION, "0");
   // KMSDRM: two buffers, not three, so a frame reaches the panel one refresh sooner.
   SDL_SetHint(SDL_HINT_VIDEO_DOUBLE_BUFFER, "1");
   if (SDL_InitSubSystem(SDL_INIT_VIDEO) != 0) {
@@ -122,7 +132,7 @@ bool Renderer::open_window(std::string* error) {
     return false;
   }
   const bool gpu = options_.backend != Backend::cpu;
-  if (!options_.software || gpu) sdl_renderer_ = SDL_CreateRenderer(window_, -1, SDL_RENDERER_ACCELERATED);
+  if ((!options_.software && !kSanitized) || gpu) sdl_renderer_ = SDL_CreateRenderer(window_, -1, SDL_RENDERER_ACCELERATED);
   if (!sdl_renderer_ && !gpu) sdl_renderer_ = SDL_CreateRenderer(window_, -1, SDL_RENDERER_SOFTWARE);
   if (!sdl_renderer_) {
     set_error(error, sdl_error("SDL renderer"));

@@ -3,6 +3,7 @@
 #include <lo/lo.h>
 
 #include <catch2/catch.hpp>
+#include <cstring>
 #include <map>
 #include <vector>
 
@@ -32,21 +33,24 @@ struct Listener {
   }
   ~Listener() { lo_server_free(server); }
   int port() const { return lo_server_get_port(server); }
+  // liblo packs arguments 4-byte aligned, not as its 8-byte union: copy them out.
+  static std::int32_t int_at(lo_arg* a) { std::int32_t v; std::memcpy(&v, a, sizeof v); return v; }
+  static float float_at(lo_arg* a) { float v; std::memcpy(&v, a, sizeof v); return v; }
   static int message(const char*, const char* types, lo_arg** argv, int argc, lo_message, void* u) {
     auto* l = static_cast<Listener*>(u);
     REQUIRE(l->inside);  // every message comes in a bundle
     Bundle& b = l->bundles.back();
     ++b.messages;
-    const std::string cmd = &argv[0]->s;
+    const std::string cmd = reinterpret_cast<const char*>(argv[0]);
     const std::string t = types;
-    if (cmd == "source") b.source = &argv[1]->s;
+    if (cmd == "source") b.source = reinterpret_cast<const char*>(argv[1]);
     if (cmd == "alive")
-      for (int i = 1; i < argc; ++i) { REQUIRE(t[i] == 'i'); b.alive.push_back(argv[i]->i); }
+      for (int i = 1; i < argc; ++i) { REQUIRE(t[i] == 'i'); b.alive.push_back(int_at(argv[i])); }
     if (cmd == "set") {
       REQUIRE(t == "sifffff");
-      b.set[argv[1]->i] = {argv[2]->f, argv[3]->f, argv[4]->f, argv[5]->f, argv[6]->f};
+      b.set[int_at(argv[1])] = {float_at(argv[2]), float_at(argv[3]), float_at(argv[4]), float_at(argv[5]), float_at(argv[6])};
     }
-    if (cmd == "fseq") b.fseq = argv[1]->i;
+    if (cmd == "fseq") b.fseq = int_at(argv[1]);
     return 0;
   }
   void drain() {
