@@ -42,26 +42,27 @@ void add_rotation_option(CLI::App* app, int& degrees) {
       ->check(CLI::IsMember({0, 90, 180, 270}));
 }
 
-}  // namespace
+CLI::IsMember renderers() { return CLI::IsMember({"gpu", "cpu", "auto"}); }
 
-void add_pipeline_commands(CLI::App& app, int* result) {
+void add_run_command(CLI::App& app, int* result) {
   static RunOptions run_opt;
   auto* r = app.add_subcommand("run", "Run the kiosk: live touch input, the fan, full screen");
   r->add_option("--config", run_opt.config_path, "configuration file (default: /etc/fandeck/fandeck.toml if present)");
   r->add_option("--control", run_opt.control_path, "control socket path (overrides the configuration)");
   r->add_flag("--window", run_opt.window, "a development window instead of full screen");
   r->add_option("--exit-after-ms", run_opt.exit_after_ms, "stop by itself after this long (tests)");
-  const auto renderers = CLI::IsMember({"gpu", "cpu", "auto"});
-  r->add_option("--renderer", run_opt.renderer, "gpu, cpu or auto (default: [display] renderer, auto)")->check(renderers);
+  r->add_option("--renderer", run_opt.renderer, "gpu, cpu or auto (default: [display] renderer, auto)")->check(renderers());
   r->callback([result] { *result = run(run_opt, std::cerr); });
+}
 
+void add_replay_command(CLI::App& app, int* result) {
   static ReplayOptions rp;
   static std::string rp_config, rp_size;
   auto* p = app.add_subcommand("replay", "Run the pipeline on a recording");
   add_input_args(p, rp.input);
   p->add_option("--config", rp_config, "configuration file (catalogue, fan, gestures, calibration)");
   p->add_flag("--headless", rp.headless, "no window: render offscreen");
-  p->add_option("--renderer", rp.renderer, "gpu, cpu or auto (default: [display] renderer, auto)")->check(renderers);
+  p->add_option("--renderer", rp.renderer, "gpu, cpu or auto (default: [display] renderer, auto)")->check(renderers());
   p->add_option("--size", rp_size, "screen size WxH in pixels (default 1920x1080)");
   auto* speed = p->add_option("--speed", rp.speed, "replay speed (1 = real time)");
   p->add_flag("--fast", rp.fast, "as fast as possible")->excludes(speed);
@@ -88,14 +89,16 @@ void add_pipeline_commands(CLI::App& app, int* result) {
     }
     *result = replay(rp, std::cout, std::cerr);
   });
+}
 
+void add_demo_command(CLI::App& app, int* result) {
   static std::string demo_out = "fandeck-demo";
   static bool demo_headless = false;
   static std::string demo_renderer;
   auto* d = app.add_subcommand("demo", "Live with a touchscreen and a display; otherwise replay the bundled tour to PNGs");
   d->add_option("--out", demo_out, "where the headless tour writes its pictures (default ./fandeck-demo)");
   d->add_flag("--headless", demo_headless, "always the recorded tour, offscreen");
-  d->add_option("--renderer", demo_renderer, "gpu, cpu or auto (default auto: the GPU headless where it can)")->check(renderers);
+  d->add_option("--renderer", demo_renderer, "gpu, cpu or auto (default auto: the GPU headless where it can)")->check(renderers());
   static int demo_rotation = -1;
   add_rotation_option(d, demo_rotation);
   d->callback([result] {
@@ -131,6 +134,14 @@ void add_pipeline_commands(CLI::App& app, int* result) {
       std::cout << "fandeck demo: " << std::filesystem::absolute(tour.screenshot).string() << "\n"
                 << "fandeck demo: frames in " << std::filesystem::absolute(tour.frames_dir).string() << "\n";
   });
+}
+
+}  // namespace
+
+void add_pipeline_commands(CLI::App& app, int* result) {
+  add_run_command(app, result);
+  add_replay_command(app, result);
+  add_demo_command(app, result);
 }
 
 }  // namespace fandeck
