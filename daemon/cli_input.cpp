@@ -1,6 +1,7 @@
 #include "daemon/cli_input.h"
 
 #include <cstdio>
+#include <fstream>
 #include <iostream>
 
 namespace fandeck {
@@ -17,6 +18,17 @@ bool parse_size(const std::string& s, double& w, double& h) {
   if (std::sscanf(s.c_str(), "%lf%c%lf%c", &w, &x, &h, &extra) != 3 || (x != 'x' && x != 'X'))
     return false;
   return w > 0 && h > 0 && w < 1e5 && h < 1e5;
+}
+
+bool write_recording_file(const Recording& rec, const std::string& out_path) {
+  if (out_path == "-") {
+    write_libinput_record(rec, std::cout);
+    return true;
+  }
+  std::ofstream file(out_path);
+  if (file) write_libinput_record(rec, file);
+  if (!file.flush()) std::cerr << out_path << ": cannot write\n";
+  return static_cast<bool>(file);
 }
 
 int finish(const Recording& rec, const char* kept) {

@@ -23,6 +23,10 @@ bool parse_size(const std::string& s, double& w, double& h);
 // (after saying where, and that `kept` was done with what came before).
 int finish(const Recording& rec, const char* kept);
 
+// Writes `rec` as `libinput record` YAML to `out_path` ("-": standard
+// output). False, after saying so on stderr, when the file cannot be written.
+bool write_recording_file(const Recording& rec, const std::string& out_path);
+
 // Reads the recording; throws InputError (also for a bad --surface-mm).
 Recording open_recording(const InputArgs& a, DecoderOptions& options);
 

@@ -1,7 +1,6 @@
 // fandeck frames | convert | devices: the input stage on its own.
 #include <linux/input.h>
 
-#include <fstream>
 #include <iostream>
 
 #include "daemon/cli_input.h"
@@ -69,15 +68,7 @@ int convert(const InputArgs& a, const std::string& out_path, bool slots) {
   try {
     Recording rec = read_recording(a.path, a.desc);
     if (slots && rec.device.is_protocol_a()) rec = to_protocol_b(rec);
-    std::ofstream file;
-    if (out_path != "-") {
-      file.open(out_path);
-      if (!file) {
-        std::cerr << out_path << ": cannot write\n";
-        return exit_failure;
-      }
-    }
-    write_libinput_record(rec, out_path == "-" ? std::cout : file);
+    if (!write_recording_file(rec, out_path)) return exit_failure;
     return finish(rec, "converted");
   } catch (const InputError& e) {
     std::cerr << e.what() << '\n';

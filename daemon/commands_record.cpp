@@ -6,9 +6,9 @@
 // SIGTERM or the device's removal.
 #include <linux/input.h>
 
-#include <fstream>
 #include <iostream>
 
+#include "daemon/cli_input.h"
 #include "daemon/commands.h"
 #include "daemon/evdev_source.h"
 #include "daemon/libinput_seat.h"
@@ -37,15 +37,7 @@ int write_recording(Recording& rec, const std::string& out_path) {
     const std::int64_t t0 = rec.events.front().t_us;
     for (RawEvent& e : rec.events) e.t_us -= t0;  // a recording's times start at 0
   }
-  std::ofstream file;
-  if (out_path != "-") {
-    file.open(out_path);
-    if (!file) {
-      std::cerr << out_path << ": cannot write\n";
-      return exit_failure;
-    }
-  }
-  write_libinput_record(rec, out_path == "-" ? std::cout : file);
+  if (!write_recording_file(rec, out_path)) return exit_failure;
   return exit_ok;
 }
 
