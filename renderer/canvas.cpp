@@ -34,29 +34,29 @@ std::unique_ptr<Canvas> Canvas::create(int width, int height) {
 
 Canvas::~Canvas() { SDL_FreeSurface(surface_); }
 
+BackgroundColour background_at(const Style& style, int w, int h, float x, float y) {
+  const float cx = w * 0.5f, cy = h * 0.42f;
+  const float ry = std::max(cy, h - cy), rmax2 = cx * cx + ry * ry;
+  const float t = h > 1 ? y / (h - 1) : 0.0f;
+  const float dx = x - cx, dy = y - cy;
+  const float k = 1.0f - style.vignette * (dx * dx + dy * dy) / rmax2;
+  auto ramp = [&](std::uint8_t top, std::uint8_t bottom) { return (top + (bottom - top) * t) * k; };
+  return {ramp(style.background_top.r, style.background_bottom.r), ramp(style.background_top.g, style.background_bottom.g),
+          ramp(style.background_top.b, style.background_bottom.b)};
+}
+
 void Canvas::paint_background(const Style& style) {
   if (!background_valid_ || !same_background(style, background_style_)) {
     // 4x4 Bayer matrix, values centred on zero, in units of one 8-bit step.
     static constexpr float kBayer[4][4] = {{0, 8, 2, 10}, {12, 4, 14, 6}, {3, 11, 1, 9}, {15, 7, 13, 5}};
     background_.resize(static_cast<std::size_t>(width_) * height_);
-    const float cx = width_ * 0.5f, cy = height_ * 0.42f;
-    const float rmax2 = cx * cx + std::max(cy, height_ - cy) * std::max(cy, height_ - cy);
-    for (int y = 0; y < height_; ++y) {
-      const float t = height_ > 1 ? static_cast<float>(y) / (height_ - 1) : 0.0f;
-      const float r0 = style.background_top.r + (style.background_bottom.r - style.background_top.r) * t;
-      const float g0 = style.background_top.g + (style.background_bottom.g - style.background_top.g) * t;
-      const float b0 = style.background_top.b + (style.background_bottom.b - style.background_top.b) * t;
+    for (int y = 0; y < height_; ++y)
       for (int x = 0; x < width_; ++x) {
-        const float dx = x - cx, dy = y - cy;
-        const float k = 1.0f - style.vignette * (dx * dx + dy * dy) / rmax2;
+        const BackgroundColour c = background_at(style, width_, height_, static_cast<float>(x), static_cast<float>(y));
         const float dither = (kBayer[y & 3][x & 3] + 0.5f) / 16.0f;
-        auto ch = [&](float v) {
-          return static_cast<std::uint32_t>(std::clamp(v * k + dither, 0.0f, 255.0f));
-        };
-        background_[static_cast<std::size_t>(y) * width_ + x] =
-            0xFF000000u | ch(r0) << 16 | ch(g0) << 8 | ch(b0);
+        auto ch = [&](float v) { return static_cast<std::uint32_t>(std::clamp(v + dither, 0.0f, 255.0f)); };
+        background_[static_cast<std::size_t>(y) * width_ + x] = 0xFF000000u | ch(c.r) << 16 | ch(c.g) << 8 | ch(c.b);
       }
-    }
     background_style_ = style;
     background_valid_ = true;
   }

@@ -94,6 +94,14 @@ class Canvas {
   bool background_valid_ = false;
 };
 
+// The background's colour at (x, y) on a w x h screen, channels 0..255
+// before dithering: the gradient times the vignette. The CPU path paints it
+// per pixel (dithered), the GPU path as vertex colours.
+struct BackgroundColour {
+  float r, g, b;
+};
+BackgroundColour background_at(const Style& style, int w, int h, float x, float y);
+
 // Fill the pixels of `box` where the signed distance sdf(x, y) (pixel centres,
 // negative inside) is below zero, antialiased over one pixel.
 template <class Sdf>

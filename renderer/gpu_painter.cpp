@@ -14,7 +14,8 @@ namespace {
 
 constexpr float kPad = 2;           // texels around a shape: its antialiased edge and a clear border
 constexpr float kQuant = 4;         // sizes are cached to a quarter pixel
-constexpr int kTouchHalf = 64;      // a touch layer's half side: the ring and its id
+constexpr int kTouchHalf = 64;
+constexpr int kBackgroundCells = 16;  // per side: the vignette's grid      // a touch layer's half side: the ring and its id
 // Shapes above an item that are cut out of it: in a fan the next few cover
 // what is covered (and the cover, checked always); further ones rarely add.
 constexpr std::size_t kLookAhead = 8;
@@ -40,15 +41,12 @@ BladeShape local_shape(int wq, int lq, float ratio, glm::vec2 origin, bool flipp
 
 GpuPainter::~GpuPainter() {
   bodies_.clear(), shadows_.clear(), rivets_.clear(), touches_.clear();
-  if (background_) SDL_DestroyTexture(background_);
   if (hud_) SDL_DestroyTexture(hud_);
 }
 
 void GpuPainter::adopt_style(const Style& style) {
   if (style_set_ && style == style_) return;
   bodies_.clear(), shadows_.clear(), rivets_.clear(), touches_.clear();
-  if (background_) SDL_DestroyTexture(background_);
-  background_ = nullptr;
   hud_text_.clear();
   style_ = style;
   style_set_ = true;
@@ -62,31 +60,43 @@ Layer GpuPainter::make(int w, int h, glm::vec2 origin, glm::vec2 axis, const std
   return l;
 }
 
+// The background as vertex colours (no texture: texels are what a software
+// GL pays most for), only where no opaque shape will cover it. Each visible
+// piece is cut by a grid fine enough that interpolating the vignette's
+// quadratic across a cell is off by under a tenth of a level.
 void GpuPainter::draw_background(int w, int h) {
-  if (!background_ || bg_w_ != w || bg_h_ != h) {
-    if (background_) SDL_DestroyTexture(background_);
-    background_ = nullptr;
-    auto canvas = Canvas::create(w, h);
-    if (!canvas) return;
-    canvas->paint_background(style_);
-    background_ = SDL_CreateTexture(r_, SDL_PIXELFORMAT_ARGB8888, SDL_TEXTUREACCESS_STATIC, w, h);
-    if (!background_) return;
-    SDL_UpdateTexture(background_, nullptr, canvas->surface()->pixels, canvas->surface()->pitch);
-    SDL_SetTextureBlendMode(background_, SDL_BLENDMODE_NONE);
-    bg_w_ = w, bg_h_ = h;
-    ++built_;
-  }
-  // Only where no opaque shape will cover it.
-  Layer l;
-  l.texture = background_, l.w = w, l.h = h;
   Convex screen;
   screen.n = 4;
-  screen.v = {glm::vec2{0, 0}, {static_cast<float>(w), 0}, {static_cast<float>(w), static_cast<float>(h)},
-              {0, static_cast<float>(h)}};
+  const float fw = static_cast<float>(w), fh = static_cast<float>(h);
+  screen.v = {glm::vec2{0, 0}, {fw, 0}, {fw, fh}, {0, fh}};
   screen.finish();
   parts_.assign(1, screen);
   for (const Convex& q : inner_) subtract(parts_, q, scratch_, 48);
-  pieces(l, {0, 0}, {1, 0}, parts_);
+  verts_.clear(), indices_.clear();
+  const glm::vec2 cell{fw / kBackgroundCells, fh / kBackgroundCells};
+  auto colour = [&](glm::vec2 p) {
+    const BackgroundColour c = background_at(style_, w, h, p.x, p.y);
+    auto ch = [](float v) { return static_cast<Uint8>(std::lround(std::clamp(v, 0.0f, 255.0f))); };
+    return SDL_Color{ch(c.r), ch(c.g), ch(c.b), 255};
+  };
+  for (const Convex& piece : parts_) {
+    const int x0 = static_cast<int>(piece.lo.x / cell.x), x1 = static_cast<int>(std::ceil(piece.hi.x / cell.x));
+    const int y0 = static_cast<int>(piece.lo.y / cell.y), y1 = static_cast<int>(std::ceil(piece.hi.y / cell.y));
+    for (int gy = std::max(y0, 0); gy < std::min(y1, kBackgroundCells); ++gy)
+      for (int gx = std::max(x0, 0); gx < std::min(x1, kBackgroundCells); ++gx) {
+        const glm::vec2 lo{gx * cell.x, gy * cell.y};
+        const Convex c = clip_box(piece, lo, lo + cell);
+        const int base = static_cast<int>(verts_.size());
+        for (int i = 0; i < c.n; ++i) {
+          verts_.push_back({{c.v[i].x, c.v[i].y}, colour(c.v[i]), {0, 0}});
+          if (i >= 2) indices_.insert(indices_.end(), {base, base + i - 1, base + i});
+        }
+      }
+  }
+  SDL_SetRenderDrawBlendMode(r_, SDL_BLENDMODE_NONE);
+  if (!indices_.empty())
+    SDL_RenderGeometry(r_, nullptr, verts_.data(), static_cast<int>(verts_.size()), indices_.data(),
+                       static_cast<int>(indices_.size()));
 }
 
 const Layer* GpuPainter::body(const DrawItem& it) {

@@ -1,5 +1,5 @@
 // GpuPainter: draws a DrawList through an accelerated SDL_Renderer from
-// cached layers: the background once per size and style; each blade, sub-blade
+// cached layers (the background, untextured, as vertex colours); each blade, sub-blade
 // and the cover once per catalogue entry, size and style (its body, outline
 // and label; its soft shadow a separate layer shared by shapes of one size);
 // the rivets once per radius. A frame is a handful of textured quads
@@ -53,8 +53,6 @@ class GpuPainter {
   TextCache& text_;
   Style style_;
   bool style_set_ = false;
-  SDL_Texture* background_ = nullptr;
-  int bg_w_ = 0, bg_h_ = 0;
   LayerCache bodies_, shadows_, rivets_, touches_;
   SDL_Texture* hud_ = nullptr;
   int hud_w_ = 0, hud_h_ = 0;

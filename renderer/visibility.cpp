@@ -43,6 +43,13 @@ void Convex::finish() {
   if (hi.x - lo.x < 0.01f || hi.y - lo.y < 0.01f) n = 0;
 }
 
+Convex clip_box(const Convex& p, glm::vec2 lo, glm::vec2 hi) {
+  Convex c = clip(p, {1, 0}, hi.x);
+  c = clip(c, {-1, 0}, -lo.x);
+  c = clip(c, {0, 1}, hi.y);
+  return clip(c, {0, -1}, -lo.y);
+}
+
 Convex outer_polygon(const BladeShape& s, float reach, glm::vec2 by) {
   const float len = std::max(s.length() - s.radius(), 0.0f), half = s.tip_width() / 2 - s.radius();
   const Frame f{s.pivot() + by, s.axis(), s.normal()};

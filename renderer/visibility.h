@@ -31,6 +31,9 @@ Convex outer_polygon(const BladeShape& s, float reach, glm::vec2 by = {0, 0});
 // shape is thinner than that.
 Convex inner_polygon(const BladeShape& s, float depth);
 
+// The part of `p` inside the axis-aligned box lo..hi.
+Convex clip_box(const Convex& p, glm::vec2 lo, glm::vec2 hi);
+
 // Cuts `q` out of every piece (pieces wholly inside it go). `scratch` is
 // reused; `limit` caps the pieces (beyond it a piece is kept whole: drawing
 // too much is only slower).
