@@ -85,7 +85,9 @@ std::optional<TouchFrame> MtDecoder::feed(const RawEvent& ev) {
     if (report) dropping_ = false;
     return std::nullopt;
   }
-  frame_a_.push_back(ev);
+  // ProtocolA drops what follows its events-a-frame bound: a frame that
+  // never ends need not be kept whole either.
+  if (report || frame_a_.size() < 2 * ProtocolA::max_frame_events) frame_a_.push_back(ev);
   if (!report) return std::nullopt;
   converted_.clear();
   for (const RawEvent& e : frame_a_) {

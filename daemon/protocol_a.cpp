@@ -30,13 +30,33 @@ ProtocolA::ProtocolA(const DeviceInfo& device) : mtdev_(mtdev_new(), delete_mtde
   m->caps.has_slot = 0;
   m->caps.slot.minimum = 0;
   m->caps.slot.maximum = slots - 1;
+  if (device.abs.count(ABS_MT_TRACKING_ID)) contact_cap_ = max_contacts / 2;
 }
 
 ProtocolA::~ProtocolA() = default;
 
-void ProtocolA::put(const RawEvent& ev, std::vector<RawEvent>& out) {
+bool ProtocolA::admit(const RawEvent& ev) {
   // libmtdev looks EV_ABS codes up in a table of ABS_CNT entries.
-  if (ev.type == EV_ABS && ev.code > ABS_MAX) return;
+  if (ev.type == EV_ABS && ev.code > ABS_MAX) return false;
+  if (ev.type == EV_SYN && ev.code == SYN_REPORT) {
+    frame_contacts_ = frame_passed_ = frame_events_ = 0;
+    return true;
+  }
+  const bool report = ev.type == EV_SYN && ev.code == SYN_MT_REPORT;
+  const bool mt = report || (ev.type == EV_ABS && ev.code >= ABS_MT_TOUCH_MAJOR && ev.code <= ABS_MT_TOOL_Y);
+  if (frame_events_ >= max_frame_events || (mt && frame_contacts_ >= contact_cap_) ||
+      (!mt && frame_passed_ >= max_passed_events)) {
+    ++dropped_events_;
+    return false;
+  }
+  ++frame_events_;
+  if (report) ++frame_contacts_;
+  if (!mt) ++frame_passed_;
+  return true;
+}
+
+void ProtocolA::put(const RawEvent& ev, std::vector<RawEvent>& out) {
+  if (!admit(ev)) return;
   input_event in{};
   in.input_event_sec = static_cast<decltype(in.input_event_sec)>(ev.t_us / 1'000'000);
   in.input_event_usec = static_cast<decltype(in.input_event_usec)>(ev.t_us % 1'000'000);

@@ -145,3 +145,67 @@ TEST_CASE("SIGHUP with a too-deep configuration keeps the running one") {
   CHECK(out.error == good.path + ":1: nested deeper than 32 levels (tables, dotted keys, arrays)");
   CHECK(live.current().display.width == first.config->display.width);
 }
+
+namespace {
+// A protocol-A evemu file: `frames` frames of `contacts` contacts in a row,
+// each with its own tracking id where `ids` (the device then has the axis).
+std::string protocol_a_crowd(int frames, int contacts, bool ids) {
+  std::string text = "N: crowd\nI: 0003 0001 0002 0001\nA: 35 0 4000 0 0\nA: 36 0 1000 0 0\n";
+  if (ids) text += "A: 39 0 65535 0 0\n";
+  for (int f = 0; f < frames; ++f) {
+    const std::string t = "E: 0." + std::to_string(100000 + f * 10000).substr(1) + " ";
+    for (int k = 0; k < contacts; ++k) {
+      if (ids) text += t + "0003 0039 " + std::to_string(f * 100 + k) + "\n";
+      text += t + "0003 0035 " + std::to_string(10 + 100 * k + f) + "\n";
+      text += t + "0003 0036 500\n" + t + "0000 0002 0\n";
+    }
+    text += t + "0000 0000 0\n";
+  }
+  return text;
+}
+}  // namespace
+
+TEST_CASE("protocol A: a frame of 32 contacts is cut at 24, where libmtdev would loop for ever") {
+  // libmtdev 1.1.6's foreach_bit never ends once bit 31 of its slot mask
+  // is set (a shift by 32): the evemu fuzzer's slow input, 2.5 KB here.
+  TempFile f(".evemu", protocol_a_crowd(2, 32, false));
+  Recording r = read_recording(f.path);
+  REQUIRE_FALSE(r.damage);
+  MtDecoder d(r.device);
+  std::vector<TouchFrame> frames;
+  for (const RawEvent& e : r.events)
+    if (auto fr = d.feed(e)) frames.push_back(*fr);
+  REQUIRE(frames.size() == 2);
+  CHECK(frames[0].contacts.size() == ProtocolA::max_contacts);
+  CHECK(frames[1].contacts.size() == ProtocolA::max_contacts);
+  for (std::size_t k = 0; k < frames[1].contacts.size(); ++k)
+    CHECK(frames[1].contacts[k].x == static_cast<int>(11 + 100 * k));  // the first 24, tracked
+  Recording b = to_protocol_b(r);
+  for (const RawEvent& e : b.events)
+    if (e.type == EV_ABS && e.code == ABS_MT_SLOT) CHECK(e.value < ProtocolA::slots);
+}
+
+TEST_CASE("protocol A with its own tracking ids: two crowds of new ids never overrun libmtdev's 32 slots") {
+  // Last frame's ids all end as this frame's all begin: both hold slots.
+  TempFile f(".evemu", protocol_a_crowd(3, 17, true));
+  Recording r = read_recording(f.path);
+  const auto frames = decode_all(r.device, r.events);
+  REQUIRE(frames.size() == 3);
+  for (const TouchFrame& fr : frames) {
+    int down = 0;
+    for (const Contact& c : fr.contacts) down += c.state != ContactState::up;
+    CHECK(down == ProtocolA::max_contacts / 2);
+  }
+}
+
+TEST_CASE("protocol A: a frame that never ends keeps a bounded part of itself") {
+  DeviceInfo d;
+  d.abs[ABS_MT_POSITION_X] = AbsAxis{0, 0, 999, 0, 0, 0};
+  d.abs[ABS_MT_POSITION_Y] = AbsAxis{0, 0, 999, 0, 0, 0};
+  ProtocolA a(d);
+  std::vector<RawEvent> out;
+  for (int i = 0; i < 100000; ++i) a.put({0, EV_KEY, BTN_TOUCH, i & 1}, out);
+  a.put({0, EV_SYN, SYN_REPORT, 0}, out);
+  CHECK(a.dropped_events() == 100000 - ProtocolA::max_passed_events);
+  CHECK(out.size() <= static_cast<std::size_t>(ProtocolA::max_frame_events + 1));
+}
