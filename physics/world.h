@@ -153,6 +153,9 @@ class World {
   double kinetic_energy() const;   // sum 1/2 m v^2 of free particles (mass * px^2/s^2)
   std::uint64_t hash() const;      // FNV-1a over every position bit
   bool all_finite() const;
+  // Non-finite positions or scalars the step has repaired, since creation
+  // (a soak counts them: none should ever be needed).
+  std::int64_t repairs() const { return repairs_; }
 
  private:
   struct Run { ConstraintKind kind; std::int32_t begin, end; };
@@ -220,6 +223,7 @@ class World {
   float decay_ = 1;
 
   std::int64_t steps_ = 0;
+  std::int64_t repairs_ = 0;
   std::int64_t clock_us_ = 0;
 };
 

@@ -241,6 +241,7 @@ void World::sanitize(float h) {
   for (std::size_t i = 0; i < n; ++i) {
     if (asleep_[i]) continue;  // nothing moved it: constraints see it as pinned
     glm::vec2 x = x_[i], xp = xp_[i];
+    if (!finite(xp) || !finite(x)) ++repairs_;
     if (!finite(xp)) xp = finite(x) ? x : glm::vec2{0, 0};
     if (!finite(x)) x = xp;
     x = glm::clamp(x, glm::vec2(-lim), glm::vec2(lim));
@@ -256,6 +257,7 @@ void World::sanitize(float h) {
   }
   for (std::size_t i = 0; i < s_.size(); ++i) {
     if (asleep_[n + i]) continue;
+    if (!finite(sp_[i]) || !finite(s_[i])) ++repairs_;
     if (!finite(sp_[i])) sp_[i] = finite(s_[i]) ? s_[i] : 0;
     if (!finite(s_[i])) s_[i] = sp_[i];
     s_[i] = std::clamp(s_[i], std::max(-lim, s_lo_[i]), std::min(lim, s_hi_[i]));

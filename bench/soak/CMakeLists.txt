@@ -1,0 +1,8 @@
+# bench-soak: a simulated day at the table (soak.h), one JSON object.
+find_package(nlohmann_json 3 REQUIRED)
+add_executable(bench-soak bench_soak.cpp soak.cpp)
+target_include_directories(bench-soak PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(bench-soak PRIVATE fandeck_daemon nlohmann_json::nlohmann_json)
+# Smoke test: three simulated minutes keep the invariants (check_soak.cmake).
+add_test(NAME "bench-soak: a short day ends with the fan at rest, no NaN, every field printed"
+         COMMAND ${CMAKE_COMMAND} -DSOAK=$<TARGET_FILE:bench-soak> -DHOURS=0.05 -P ${CMAKE_CURRENT_SOURCE_DIR}/check_soak.cmake)

@@ -1,0 +1,28 @@
+# ctest smoke test of bench-soak: runs it for a short day (-DSOAK=binary
+# -DHOURS=h) and checks its JSON: every field there, no NaN, the fan at rest
+# at the end, no visit that left the fan moving. Never a time.
+execute_process(COMMAND ${SOAK} --hours ${HOURS} OUTPUT_VARIABLE out RESULT_VARIABLE rc)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "bench-soak exited ${rc}: ${out}")
+endif()
+message(STATUS "${out}")
+foreach(field simulated_h wall_s rss_start_kb rss_end_kb max_frame_us nan_repairs fan_at_rest_at_end
+        frames draws visits gestures unsettled)
+  string(JSON v ERROR_VARIABLE err GET "${out}" ${field})
+  if(err)
+    message(FATAL_ERROR "bench-soak printed no ${field}: ${out}")
+  endif()
+  set(soak_${field} "${v}")
+endforeach()
+if(NOT soak_nan_repairs EQUAL 0)
+  message(FATAL_ERROR "${soak_nan_repairs} non-finite values repaired")
+endif()
+if(NOT soak_fan_at_rest_at_end)
+  message(FATAL_ERROR "the fan still moves after the last visitor left")
+endif()
+if(NOT soak_unsettled EQUAL 0)
+  message(FATAL_ERROR "${soak_unsettled} visits left the fan moving a minute later")
+endif()
+if(soak_gestures EQUAL 0 OR soak_draws EQUAL 0)
+  message(FATAL_ERROR "the day had no gestures or no drawing: nothing was soaked")
+endif()
