@@ -27,6 +27,14 @@ glm::vec2 rotate(glm::vec2 v, float rad) {
   return {v.x * std::cos(rad) - v.y * std::sin(rad), v.x * std::sin(rad) + v.y * std::cos(rad)};
 }
 
+long rss_kb() {
+  std::FILE* f = std::fopen("/proc/self/statm", "r");
+  long pages = 0, resident = 0;
+  if (f && std::fscanf(f, "%ld %ld", &pages, &resident) != 2) resident = 0;
+  if (f) std::fclose(f);
+  return resident * 4;
+}
+
 bool finite(glm::vec2 v) { return std::isfinite(v.x) && std::isfinite(v.y); }
 
 bool finite(const BladeSnapshot& b) {
@@ -245,9 +253,9 @@ void Soak::settle(std::int64_t gap_us) {
   if (options_.verbose) {  // one line a visit: where the fan was left, how much it still moves
     const FanSnapshot f = table_.snapshot();
     std::fprintf(stderr, "bench-soak: %9.1f s visit %lld left the cover at (%.0f, %.0f), open %.2f, locked %d, grid %d, "
-                 "kinetic energy %g, %s\n", static_cast<double>(t_us_) / 1e6, static_cast<long long>(result_.visits),
+                 "kinetic energy %g, %s, rss %ld kB\n", static_cast<double>(t_us_) / 1e6, static_cast<long long>(result_.visits),
                  f.cover.pivot.x, f.cover.pivot.y, f.open, f.locked, f.grid, table_.fan().world().kinetic_energy(),
-                 table_.at_rest() ? "at rest" : "still moving");
+                 table_.at_rest() ? "at rest" : "still moving", rss_kb());
   }
   t_us_ += std::max<std::int64_t>(0, gap_us - spent);
   table_.advance_to(t_us_);
