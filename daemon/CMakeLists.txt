@@ -50,6 +50,9 @@ add_library(fandeck_daemon STATIC
   run_sources.cpp
   run_tables.cpp
   run_display.cpp
+  run_display_draw.cpp
+  outputs.cpp
+  touchscreen_route.cpp
   run_control.cpp
   commands_pipeline.cpp
 )
@@ -58,6 +61,14 @@ target_link_libraries(fandeck_daemon PUBLIC
   fandeck_gestures fandeck_physics fandeck_renderer
   PkgConfig::LIBEVDEV PkgConfig::LIBINPUT PkgConfig::LIBUDEV PkgConfig::MTDEV
   PkgConfig::LIBSYSTEMD yaml-cpp nlohmann_json::nlohmann_json CLI11::CLI11 prometheus-cpp::core PkgConfig::LIBLO)
+
+# DRM connector names for [[table]] output = "HDMI-A-1" on KMSDRM (optional:
+# without libdrm, outputs are named as SDL names them, or by index).
+pkg_check_modules(LIBDRM IMPORTED_TARGET libdrm)
+if(LIBDRM_FOUND)
+  target_link_libraries(fandeck_daemon PRIVATE PkgConfig::LIBDRM)
+  target_compile_definitions(fandeck_daemon PRIVATE FANDECK_HAVE_LIBDRM=1)
+endif()
 
 # The bundled tour recording for `fandeck demo`: found in the source tree
 # when run from a build, under <datadir>/fandeck once installed.
@@ -76,6 +87,7 @@ pkg_check_modules(TOMLPLUSPLUS REQUIRED IMPORTED_TARGET tomlplusplus)
 target_sources(fandeck_daemon PRIVATE
   config.cpp
   config_kiosk.cpp
+  config_tables.cpp
   toml_depth.cpp
   control.cpp
   control_command.cpp

@@ -19,13 +19,7 @@ namespace {
 // The targets' screen: the output as the panel is (no rotation: the
 // calibration is the panel's own, rotation applies after it).
 std::unique_ptr<Renderer> open_screen(const DisplaySettings& d, bool window, std::ostream& err) {
-  SDL_SetHint(SDL_HINT_TOUCH_MOUSE_EVENTS, "0");
-  SDL_SetHint(SDL_HINT_MOUSE_TOUCH_EVENTS, "0");
-  if (!d.driver.empty() && !SDL_getenv("SDL_VIDEODRIVER")) SDL_setenv("SDL_VIDEODRIVER", d.driver.c_str(), 1);
-  RendererOptions o;
-  o.target = d.fullscreen && !window ? Target::fullscreen : Target::window;
-  o.width = d.width;
-  o.height = d.height;
+  RendererOptions o = renderer_options(d, window);
   o.title = "fandeck calibrate";
   std::string why;
   auto r = Renderer::create(o, &why);

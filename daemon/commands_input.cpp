@@ -4,14 +4,18 @@
 #include <fstream>
 #include <iostream>
 
+#include <filesystem>
+
 #include "daemon/cli_input.h"
 #include "daemon/commands.h"
+#include "daemon/config.h"
 #include "daemon/frame_json.h"
 #include "daemon/libinput_seat.h"
 #include "daemon/live_input.h"
 #include "daemon/mt_decoder.h"
 #include "daemon/protocol_a.h"
 #include "daemon/recording.h"
+#include "daemon/touchscreen_route.h"
 
 namespace fandeck {
 
@@ -85,6 +89,22 @@ int convert(const InputArgs& a, const std::string& out_path, bool slots) {
   }
 }
 
+// `fandeck devices`: each touchscreen with the table it maps to.
+int devices_command(std::string path, std::ostream& out, std::ostream& err) {
+  if (path.empty() && std::filesystem::exists(default_config_path())) path = default_config_path();
+  Config config = default_config();
+  if (!path.empty()) {
+    ConfigLoad load = load_config(path);
+    if (!load) {
+      err << load.error << '\n';
+      return exit_bad_input;
+    }
+    config = *load.config;
+  }
+  const TouchscreenRoute route(config);
+  return list_touch_devices(out, err, [&route](const TouchscreenId& id) { return route.table_for(id); });
+}
+
 }  // namespace
 
 void add_input_commands(CLI::App& app, int* result) {
@@ -109,8 +129,10 @@ void add_input_commands(CLI::App& app, int* result) {
   c->add_flag("--slots", slots, "turn protocol A (SYN_MT_REPORT) into slotted protocol B, via mtdev");
   c->callback([result] { *result = convert(convert_args, out_path, slots); });
 
-  auto* d = app.add_subcommand("devices", "List the touch devices libinput sees on seat0");
-  d->callback([result] { *result = list_touch_devices(std::cout, std::cerr); });
+  static std::string devices_config;
+  auto* d = app.add_subcommand("devices", "List the touch devices libinput sees on seat0, and the table each maps to");
+  d->add_option("--config", devices_config, "configuration file with the [[table]] sections (default: the installed file)");
+  d->callback([result] { *result = devices_command(devices_config, std::cout, std::cerr); });
 }
 
 }  // namespace fandeck

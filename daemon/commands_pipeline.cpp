@@ -52,6 +52,8 @@ void add_run_command(CLI::App& app, int* result) {
   r->add_flag("--window", run_opt.window, "a development window instead of full screen");
   r->add_option("--exit-after-ms", run_opt.exit_after_ms, "stop by itself after this long (tests)");
   r->add_option("--renderer", run_opt.renderer, "gpu, cpu or auto (default: [display] renderer, auto)")->check(renderers());
+  r->add_option("--touch-recording", run_opt.touch_recordings,
+                "play FILE as a touchscreen instead of the live ones, into the table its device maps to (repeatable; tests)");
   r->callback([result] { *result = run(run_opt, std::cerr); });
 }
 

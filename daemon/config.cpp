@@ -197,28 +197,7 @@ void read_touch(Section& root, TouchSettings& ts) {
     throw Fault{s.line("backend"), "touch.device: required when touch.backend = \"libevdev\""};
   }
   s.string("name_match", ts.name_match);
-  if (const toml::node* n = s.take("calibration")) {
-    const toml::array* arr = n->as_array();
-    if (!arr || arr->size() != 6) {
-      s.fail(*n, "calibration", "expected 6 numbers [a, b, c, d, e, f]");
-    }
-    std::array<double, 6> m{};
-    for (std::size_t i = 0; i < 6; ++i) {
-      const toml::node& e = *arr->get(i);
-      if (e.is_integer()) {
-        m[i] = static_cast<double>(e.as_integer()->get());
-      } else if (e.is_floating_point() && std::isfinite(e.as_floating_point()->get())) {
-        m[i] = e.as_floating_point()->get();
-      } else {
-        s.fail(*n, "calibration", "expected 6 finite numbers [a, b, c, d, e, f]");
-      }
-    }
-    // A singular matrix would map every touch onto a line or a point.
-    if (std::abs(m[0] * m[4] - m[1] * m[3]) < 1e-9) {
-      s.fail(*n, "calibration", "matrix is singular (a*e - b*d = 0)");
-    }
-    ts.calibration = m;
-  }
+  read_matrix(s, "calibration", ts.calibration);
   s.finish();
 }
 
@@ -238,6 +217,33 @@ void read_control(Section& root, ControlSettings& c) {
 }
 
 }  // namespace
+
+namespace config_reader {
+
+void read_matrix(Section& s, std::string_view key, std::array<double, 6>& out) {
+  const toml::node* n = s.take(key);
+  if (!n) return;
+  const toml::array* arr = n->as_array();
+  if (!arr || arr->size() != 6) s.fail(*n, key, "expected 6 numbers [a, b, c, d, e, f]");
+  std::array<double, 6> m{};
+  for (std::size_t i = 0; i < 6; ++i) {
+    const toml::node& e = *arr->get(i);
+    if (e.is_integer()) {
+      m[i] = static_cast<double>(e.as_integer()->get());
+    } else if (e.is_floating_point() && std::isfinite(e.as_floating_point()->get())) {
+      m[i] = e.as_floating_point()->get();
+    } else {
+      s.fail(*n, key, "expected 6 finite numbers [a, b, c, d, e, f]");
+    }
+  }
+  // A singular matrix would map every touch onto a line or a point.
+  if (std::abs(m[0] * m[4] - m[1] * m[3]) < 1e-9) s.fail(*n, key, "matrix is singular (a*e - b*d = 0)");
+  out = m;
+}
+
+void read_catalogue_of(Section& parent, Catalogue& c) { read_catalogue(parent, c); }
+
+}  // namespace config_reader
 
 #ifndef FANDECK_CONFIG_FILE
 #define FANDECK_CONFIG_FILE "/etc/fandeck/fandeck.toml"
@@ -268,6 +274,7 @@ ConfigLoad parse_config(std::string_view text, const std::string& source_name) {
     read_control(root, c.control);
     read_kiosk(root, c.kiosk);
     read_tuio(root, c.tuio);
+    read_tables(root, c);
     root.finish();
     return ConfigLoad{std::move(c), {}};
   } catch (const toml::parse_error& e) {

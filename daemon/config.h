@@ -111,6 +111,22 @@ struct TuioSettings {
   bool operator==(const TuioSettings&) const = default;
 };
 
+// One [[table]] section: a screen with its own fan, drawn on one output and
+// touched through one touchscreen (config_tables.cpp reads it). Absent
+// settings fall back to the file's [display], [touch] and [catalogue].
+struct TableSettings {
+  std::string output;          // SDL display name or DRM connector ("HDMI-A-1"); empty: by index
+  int output_index = 0;        // SDL display index, when `output` is empty
+  // The touchscreen: every criterion given must hold ("" = any).
+  std::string name_match;      // its name contains this
+  std::string device;          // its node (symlinks such as /dev/input/by-path/... resolved)
+  std::string id_path;         // its udev ID_PATH (the port it is plugged into)
+  std::optional<int> rotation;                     // else [display] rotation
+  std::optional<std::array<double, 6>> calibration;  // else [touch] calibration
+  std::optional<Catalogue> catalogue;              // else [catalogue]
+  bool operator==(const TableSettings&) const = default;
+};
+
 struct Config {
   Catalogue catalogue;
   FanSettings fan;
@@ -120,6 +136,7 @@ struct Config {
   ControlSettings control;
   KioskSettings kiosk;
   TuioSettings tuio;
+  std::vector<TableSettings> tables;  // [[table]]; none: one table on display 0, every touchscreen
   bool operator==(const Config&) const = default;
 };
 

@@ -1,5 +1,5 @@
 // The TOML reader's pieces shared by the files that read config sections
-// (config.cpp, config_kiosk.cpp): a Section remembers which keys it read so
+// (config.cpp, config_kiosk.cpp, config_tables.cpp): a Section remembers which keys it read so
 // unknown keys are errors, and a Fault carries `line: reason` out.
 #pragma once
 
@@ -144,6 +144,14 @@ class Section {
   std::string name_;
   std::set<std::string, std::less<>> known_;
 };
+
+// A calibration matrix [a, b, c, d, e, f] at `key`, when present (config.cpp).
+void read_matrix(Section& s, std::string_view key, std::array<double, 6>& out);
+// A [catalogue] table under `parent`, over what `c` holds (config.cpp).
+void read_catalogue_of(Section& parent, Catalogue& c);
+
+// The [[table]] sections, after [display], [touch] and [catalogue] (config_tables.cpp).
+void read_tables(Section& root, Config& c);
 
 // The kiosk's own sections (config_kiosk.cpp).
 void read_kiosk(Section& root, KioskSettings& k);

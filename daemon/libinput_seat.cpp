@@ -55,6 +55,18 @@ double clamp01(double v) { return std::clamp(v, 0.0, 1.0); }
 
 }  // namespace
 
+TouchscreenId identify(libinput_device* d) {
+  TouchscreenId id;
+  id.name = libinput_device_get_name(d);
+  id.node = node_of(d);
+  if (udev_device* u = libinput_device_get_udev_device(d)) {
+    if (const char* n = udev_device_get_devnode(u)) id.node = n;
+    if (const char* p = udev_device_get_property_value(u, "ID_PATH")) id.id_path = p;
+    udev_device_unref(u);
+  }
+  return id;
+}
+
 void LibinputSource::UdevUnref::operator()(udev* u) const { udev_unref(u); }
 void LibinputSource::LibinputUnref::operator()(libinput* l) const { libinput_unref(l); }
 
@@ -224,7 +236,15 @@ void LibinputSource::handle(libinput_event* ev, bool removing, std::vector<Touch
   libinput_device* dev = libinput_event_get_device(ev);
   const auto type = libinput_event_get_type(ev);
   if (type == LIBINPUT_EVENT_DEVICE_ADDED) {
-    if (libinput_device_has_capability(dev, LIBINPUT_DEVICE_CAP_TOUCH)) add_device(dev);
+    if (!libinput_device_has_capability(dev, LIBINPUT_DEVICE_CAP_TOUCH)) return;
+    if (accept && !accept(identify(dev)))
+      ignored_.insert(dev);
+    else
+      add_device(dev);
+    return;
+  }
+  if (ignored_.count(dev)) {  // another table's touchscreen
+    if (type == LIBINPUT_EVENT_DEVICE_REMOVED) ignored_.erase(dev);
     return;
   }
   if (type == LIBINPUT_EVENT_DEVICE_REMOVED) {  // unplugged mid-touch: its touches end, cancelled, now
@@ -270,7 +290,7 @@ void LibinputSource::handle(libinput_event* ev, bool removing, std::vector<Touch
   }
 }
 
-int list_touch_devices(std::ostream& out, std::ostream& err) {
+int list_touch_devices(std::ostream& out, std::ostream& err, const std::function<int(const TouchscreenId&)>& table_for) {
   udev* u = udev_new();
   libinput* li = u ? libinput_udev_create_context(&interface, nullptr, u) : nullptr;
   if (!li || libinput_udev_assign_seat(li, "seat0") != 0) {
@@ -287,14 +307,20 @@ int list_touch_devices(std::ostream& out, std::ostream& err) {
     if (libinput_event_get_type(ev) == LIBINPUT_EVENT_DEVICE_ADDED &&
         libinput_device_has_capability(d, LIBINPUT_DEVICE_CAP_TOUCH)) {
       nlohmann::ordered_json j;
-      j["name"] = libinput_device_get_name(d);
-      j["node"] = node_of(d);
+      const TouchscreenId id = identify(d);
+      j["name"] = id.name;
+      j["node"] = id.node;
+      j["id_path"] = id.id_path.empty() ? nlohmann::ordered_json() : nlohmann::ordered_json(id.id_path);
       double w = 0, h = 0;
       if (libinput_device_get_size(d, &w, &h) == 0)
         j["size_mm"] = {w, h};
       else
         j["size_mm"] = nullptr;  // the device reports no resolution
       j["slots"] = libinput_device_touch_get_touch_count(d);
+      if (table_for) {
+        const int t = table_for(id);
+        j["table"] = t >= 0 ? nlohmann::ordered_json(t) : nlohmann::ordered_json();  // null: no table reads it
+      }
       out << j.dump() << '\n';
       ++found;
     }

@@ -10,9 +10,11 @@
 // opened (through our open_restricted) and libinput's scale undone.
 #pragma once
 
+#include <functional>
 #include <iosfwd>
 #include <map>
 #include <memory>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -41,6 +43,9 @@ class LibinputSource : public TouchSource {
   bool connected() const override { return !devices_.empty(); }
   std::string describe() const override;
   std::vector<std::string> nodes() const;  // the touch devices' nodes
+  // Which touchscreens this source reads (one table's, when there are
+  // several): asked once per device as it appears; unset: every one.
+  std::function<bool(const TouchscreenId&)> accept;
 
   // For open_restricted/close_restricted: the fds libinput holds, by path.
   void opened(const char* path, int fd) { fds_[path] = fd; }
@@ -69,6 +74,7 @@ class LibinputSource : public TouchSource {
   std::unique_ptr<::libinput, LibinputUnref> li_;
   std::string seat_;
   std::map<::libinput_device*, Device> devices_;       // touch devices present
+  std::set<::libinput_device*> ignored_;               // touch devices another source reads
   std::map<std::string, int> fds_;                     // opened by libinput, by path
   std::map<std::int32_t, Touch> touches_;               // by seat slot
   std::vector<Contact> ended_;
@@ -79,7 +85,12 @@ class LibinputSource : public TouchSource {
   std::int32_t next_id_ = 0;
 };
 
-// `fandeck devices`: name, node, size in mm and slots of each touch device.
-int list_touch_devices(std::ostream& out, std::ostream& err);
+// The identity of a device libinput reports (name, node, udev ID_PATH).
+TouchscreenId identify(::libinput_device* device);
+
+// `fandeck devices`: name, node, ID_PATH, size in mm, slots and, given
+// `table_for`, the table of each touch device (-1: none, printed as null).
+int list_touch_devices(std::ostream& out, std::ostream& err,
+                       const std::function<int(const TouchscreenId&)>& table_for = {});
 
 }  // namespace fandeck

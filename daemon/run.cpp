@@ -42,7 +42,9 @@ bool round(Schedule& schedule, Sources& sources, Tables& tables, Display& displa
   schedule.wait();
   // Bring the tables to now before anything acts on them.
   tables.advance_to(schedule.now());
-  if (const std::int64_t t = sources.dispatch(schedule, tables); t >= 0) display.touched(t);
+  const std::vector<std::int64_t> touched = sources.dispatch(schedule, tables);
+  for (std::size_t i = 0; i < touched.size(); ++i)
+    if (touched[i] >= 0) display.touched(i, touched[i]);
   bool running = control.dispatch(schedule);
   running = display.pump(tables) && running;
   display.frame(tables);
@@ -61,16 +63,18 @@ int run(const RunOptions& o, std::ostream& log) {
 
   DisplaySettings shown = config.current().display;
   if (!o.renderer.empty()) shown.renderer = o.renderer;  // --renderer
-  auto display = Display::open(shown, o.window, log);
+  auto display = Display::open(shown, config.current(), o.window, log);
   if (!display) return exit_failure;
-  Tables tables(config, display->width(), display->height(), o.rotation, log);
+  std::vector<Tables::Size> outputs;
+  for (std::size_t i = 0; i < display->size(); ++i) outputs.push_back({display->width(i), display->height(i)});
+  Tables tables(config, outputs, o.rotation, log);
   const std::string socket = o.control_path.empty() ? config.current().control.socket : o.control_path;
   if (!control.listen(socket, tables, *display, log)) return exit_failure;
-  tables.on_gesture([&](const Gesture& g) {
+  tables.on_gesture([&](std::size_t i, const Gesture& g) {
     control.metrics().gesture(g.type);
-    control.publish(g, tables.width(), tables.height());
+    control.publish(i, g, tables.width(i), tables.height(i));
   });
-  Sources sources(config.current().touch, log);
+  Sources sources(config.current(), o.touch_recordings, log);
   tables.report_to(control.metrics());
   display->report_to(control.metrics());
   sources.report_to(control.metrics());
@@ -79,8 +83,9 @@ int run(const RunOptions& o, std::ostream& log) {
   display->frame(tables);
   control.notify().ready();  // the display is up and the first frame is on it
   control.notify().status("running");
-  log << "fandeck: running on " << display->width() << "x" << display->height() << ", control socket "
-      << control.path() << '\n';
+  log << "fandeck: running on " << display->width() << "x" << display->height();
+  for (std::size_t i = 1; i < display->size(); ++i) log << " and " << display->width(i) << "x" << display->height(i);
+  log << ", control socket " << control.path() << '\n';
 
   Schedule schedule;
   const std::int64_t stop_us = o.exit_after_ms >= 0 ? monotonic_us() + o.exit_after_ms * 1000LL : -1;

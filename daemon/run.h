@@ -4,10 +4,12 @@
 //   Schedule (run_schedule.h)  the poll() and its timers: each part says what
 //                              it waits for and by when it must run again
 //   Sources  (run_sources.h)   the touchscreens: open, retry, read, feed
-//   Tables   (run_tables.h)    the tables and the running configuration;
-//                              reloads land in Tables::apply
-//   Display  (run_display.h)   the screen: SDL's events and every draw and
-//                              present decision
+//                              each to its own table
+//   Tables   (run_tables.h)    the tables (one per [[table]] screen) and the
+//                              running configuration; reloads land in
+//                              Tables::apply
+//   Display  (run_display.h)   the screens (one renderer per table): SDL's
+//                              events and every draw and present decision
 //   Control  (run_control.h)   the operator: control socket, signals, systemd
 //
 // While anything moves it steps the fan to the monotonic clock and presents
@@ -17,6 +19,7 @@
 
 #include <iosfwd>
 #include <string>
+#include <vector>
 
 namespace fandeck {
 
@@ -27,6 +30,9 @@ struct RunOptions {
   int exit_after_ms = -1;    // stop by itself (tests, benchmarks); -1: run until SIGTERM
   std::string renderer;      // "gpu", "cpu", "auto"; empty: [display] renderer
   int rotation = -1;         // overrides [display] rotation (also across reloads); -1: the file's
+  // Recordings played as touchscreens instead of the live ones, each into
+  // the table its device's name maps to (tests, trying out [[table]]).
+  std::vector<std::string> touch_recordings;
 };
 
 int run(const RunOptions& options, std::ostream& log);

@@ -24,11 +24,7 @@ class Commands : public ControlHandler {
     Table& table = tables_.table();
     Fan& fan = table.fan();
     const std::int64_t t = table.fan_now_us();
-    if (c.verb == ControlCommand::Verb::state) {  // a question changes nothing: no frame for it
-      const PresentLatency& l = display_.latency();
-      return {{"ok", true}, {"mode", to_string(tables_.mode())}, {"state", to_json(table.snapshot())},
-              {"latency_ms", {{"p50", l.p50()}, {"p99", l.p99()}}}, {"frames_presented", display_.frames_presented()}};
-    }
+    if (c.verb == ControlCommand::Verb::state) return state();  // a question changes nothing: no frame for it
     display_.invalidate();  // a command may act on the fan: draw and step again
     table.poke();
     const Part cover{Part::Kind::cover, -1, -1};
@@ -47,7 +43,7 @@ class Commands : public ControlHandler {
       case ControlCommand::Verb::state: break;  // answered above
       case ControlCommand::Verb::screenshot: {
         std::string why;
-        if (!display_.screenshot(tables_, c.path, &why)) return refuse(c.path + ": " + why);
+        if (!display_.screenshot(tables_, 0, c.path, &why)) return refuse(c.path + ": " + why);
         return {{"ok", true}, {"path", c.path}};
       }
       case ControlCommand::Verb::reload:
@@ -64,6 +60,23 @@ class Commands : public ControlHandler {
   }
 
  private:
+  // Table 0's fields at the top (as before there were several), and every
+  // table in `tables`.
+  nlohmann::json state() const {
+    const PresentLatency& l = display_.latency();
+    nlohmann::json all = nlohmann::json::array();
+    for (std::size_t i = 0; i < tables_.size(); ++i) {
+      all.push_back({{"table", i}, {"output", i < display_.size() ? display_.output(i) : ""},
+                     {"mode", to_string(tables_.mode(i))}, {"at_rest", tables_.at_rest(i)},
+                     {"width", tables_.width(i)}, {"height", tables_.height(i)},
+                     {"frames_presented", i < display_.size() ? display_.frames_presented(i) : 0},
+                     {"state", to_json(tables_.table(i).snapshot())}});
+    }
+    return {{"ok", true}, {"mode", to_string(tables_.mode())}, {"state", to_json(tables_.table().snapshot())},
+            {"latency_ms", {{"p50", l.p50()}, {"p99", l.p99()}}}, {"frames_presented", display_.frames_presented()},
+            {"tables", std::move(all)}};
+  }
+
   static nlohmann::json refuse(const std::string& why) { return {{"ok", false}, {"error", why}}; }
 
   Tables& tables_;
@@ -125,8 +138,11 @@ bool Control::dispatch(const Schedule& schedule) {
   return running;
 }
 
-void Control::publish(const Gesture& g, int width, int height) {
-  if (server_ && server_->subscriber_count()) server_->publish(to_json(g, {width, height}).dump(), monotonic_us() / 1000);
+void Control::publish(std::size_t table, const Gesture& g, int width, int height) {
+  if (!server_ || !server_->subscriber_count()) return;
+  nlohmann::ordered_json j = to_json(g, {width, height});
+  if (tables_ && tables_->size() > 1) j["table"] = table;  // which fan, where there are several
+  server_->publish(j.dump(), monotonic_us() / 1000);
 }
 
 }  // namespace fandeck

@@ -7,6 +7,7 @@
 // (listen()), since its commands act on the tables and the screen.
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 #include <iosfwd>
 #include <memory>
@@ -42,8 +43,8 @@ class Control {
   // Signals, commands, the watchdog ping, the metrics file. False once
   // asked to stop.
   bool dispatch(const Schedule& schedule);
-  // Streams a gesture to the `subscribe` clients.
-  void publish(const Gesture& gesture, int width, int height);
+  // Streams table `table`'s gesture to the `subscribe` clients.
+  void publish(std::size_t table, const Gesture& gesture, int width, int height);
 
  private:
   SignalPipe signals_;

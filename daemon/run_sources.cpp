@@ -6,6 +6,8 @@
 #include "daemon/evdev_source.h"
 #include "daemon/libinput_seat.h"
 #include "daemon/metrics.h"
+#include "daemon/mt_decoder.h"
+#include "daemon/recording.h"
 #include "daemon/run_schedule.h"
 #include "daemon/run_tables.h"
 
@@ -30,47 +32,118 @@ std::unique_ptr<TouchSource> open_touch(const TouchSettings& t, std::ostream& lo
   }
 }
 
-Sources::Sources(const TouchSettings& settings, std::ostream& log) : settings_(settings), log_(log) {
-  touch_ = open_touch(settings_, log_);
+Sources::Sources(const Config& config, const std::vector<std::string>& recordings, std::ostream& log)
+    : log_(log), route_(config) {
+  if (recordings.empty()) add_feeds(config);
+  for (const std::string& path : recordings) add_recording(path);
 }
 
 Sources::~Sources() = default;
 
-void Sources::retry(std::int64_t now) {
-  if (touch_ && touch_->connected()) return;
-  if (now < next_retry_us_) return;
+void Sources::add_feeds(const Config& config) {
+  const std::size_t n = route_.tables();
+  for (std::size_t i = 0; i < n; ++i) {
+    Feed f;
+    f.table = i;
+    f.settings = config.touch;
+    const std::string own = i < config.tables.size() ? config.tables[i].device : "";
+    if (!own.empty()) f.settings.device = own;  // libevdev: the table's node
+    f.filtered = n > 1;
+    f.touch = open(f);
+    feeds_.push_back(std::move(f));
+  }
+}
+
+void Sources::add_recording(const std::string& path) {
+  try {
+    Recording rec = read_recording(path);
+    if (rec.damage) log_ << *rec.damage << " (playing the events before it)\n";
+    const int table = route_.table_for({rec.device.name, path, ""});
+    if (table < 0) {
+      log_ << "fandeck: touchscreen " << rec.device.name << " (" << path << ") matches no [[table]]; ignored\n";
+      return;
+    }
+    played_.push_back({static_cast<std::size_t>(table), decode_all(rec.device, rec.events)});
+  } catch (const InputError& e) {
+    log_ << e.what() << " (not played)\n";
+  }
+}
+
+bool Sources::accepts(std::size_t table, const TouchscreenId& id) {
+  const int t = route_.table_for(id);
+  // Every libinput source sees every device: the first one says it once.
+  if (t < 0 && table == 0 && said_ignored_.insert(id.node).second)
+    log_ << "fandeck: touchscreen " << id.name << " (" << id.node << ") matches no [[table]]; ignored\n";
+  return t == static_cast<int>(table);
+}
+
+std::unique_ptr<TouchSource> Sources::open(const Feed& f) {
+  std::unique_ptr<TouchSource> touch = open_touch(f.settings, log_);
+  if (auto* seat = dynamic_cast<LibinputSource*>(touch.get()); seat && f.filtered) {
+    const std::size_t table = f.table;
+    seat->accept = [this, table](const TouchscreenId& id) { return accepts(table, id); };
+  }
+  return touch;
+}
+
+void Sources::retry(Feed& f, std::int64_t now) {
+  if (f.touch && f.touch->connected()) return;
+  if (now < f.next_retry_us) return;
   // libinput's seat stays open and reports hot-plugged devices itself; a
   // device node is opened again.
-  if (!touch_ || settings_.backend == TouchBackend::libevdev) touch_ = open_touch(settings_, log_);
-  const bool connected = touch_ && touch_->connected();
-  if (!connected && !said_waiting_) {
-    log_ << "fandeck: no touchscreen yet; waiting for one to be plugged in\n";
-    said_waiting_ = true;
+  if (!f.touch || f.settings.backend == TouchBackend::libevdev) f.touch = open(f);
+  const bool connected = f.touch && f.touch->connected();
+  const std::string table = feeds_.size() > 1 ? "table " + std::to_string(f.table) + ": " : "";
+  if (!connected && !f.said_waiting) {
+    log_ << "fandeck: " << table << "no touchscreen yet; waiting for one to be plugged in\n";
+    f.said_waiting = true;
   }
-  if (connected && said_waiting_) {
-    log_ << "fandeck: touchscreen " << touch_->describe() << '\n';
-    said_waiting_ = false;
+  if (connected && f.said_waiting) {
+    log_ << "fandeck: " << table << "touchscreen " << f.touch->describe() << '\n';
+    f.said_waiting = false;
   }
-  next_retry_us_ = now + retry_device_us;
+  f.next_retry_us = now + retry_device_us;
 }
 
 void Sources::watch(Schedule& schedule) {
-  retry(schedule.now());
-  const bool connected = touch_ && touch_->connected();
-  if (metrics_ && connected != was_connected_) connected ? metrics_->touchscreen_added() : metrics_->touchscreen_removed();
-  was_connected_ = connected;
-  // A seat's descriptor also reports hot-plug; an unplugged node's only errors.
-  const bool listening = touch_ && (touch_->connected() || settings_.backend == TouchBackend::libinput);
-  slot_ = listening ? schedule.watch(touch_->fd()) : -1;
-  if (!touch_ || !touch_->connected()) schedule.wake_by(next_retry_us_);
+  for (Feed& f : feeds_) {
+    retry(f, schedule.now());
+    const bool connected = f.touch && f.touch->connected();
+    if (metrics_ && connected != f.was_connected) connected ? metrics_->touchscreen_added() : metrics_->touchscreen_removed();
+    f.was_connected = connected;
+    // A seat's descriptor also reports hot-plug; an unplugged node's only errors.
+    const bool listening = f.touch && (connected || f.settings.backend == TouchBackend::libinput);
+    f.slot = listening ? schedule.watch(f.touch->fd()) : -1;
+    if (!connected) schedule.wake_by(f.next_retry_us);
+  }
+  if (!played_.empty()) schedule.wake_by(schedule.now());
 }
 
-std::int64_t Sources::dispatch(const Schedule& schedule, Tables& tables) {
-  if (!touch_ || !schedule.ready(slot_)) return -1;
-  frames_.clear();
-  touch_->read(frames_);
-  for (const TouchFrame& f : frames_) tables.feed(f);
-  return frames_.empty() ? -1 : frames_.front().t_us;  // the oldest: latency counts from it
+void Sources::play(std::int64_t now, Tables& tables, std::vector<std::int64_t>& oldest) {
+  for (Played& p : played_) {
+    if (p.frames.empty()) continue;
+    const std::int64_t shift = now - p.frames.front().t_us;  // the first frame now, the rest after it
+    for (TouchFrame f : p.frames) {
+      f.t_us += shift;
+      tables.feed(p.table, f);
+    }
+    if (p.table < oldest.size() && oldest[p.table] < 0) oldest[p.table] = now;
+  }
+  played_.clear();
+}
+
+std::vector<std::int64_t> Sources::dispatch(const Schedule& schedule, Tables& tables) {
+  std::vector<std::int64_t> oldest(tables.size(), -1);
+  play(schedule.now(), tables, oldest);
+  for (Feed& f : feeds_) {
+    if (!f.touch || !schedule.ready(f.slot)) continue;
+    frames_.clear();
+    f.touch->read(frames_);
+    for (const TouchFrame& frame : frames_) tables.feed(f.table, frame);
+    // The oldest: latency counts from it.
+    if (!frames_.empty() && f.table < oldest.size() && oldest[f.table] < 0) oldest[f.table] = frames_.front().t_us;
+  }
+  return oldest;
 }
 
 }  // namespace fandeck

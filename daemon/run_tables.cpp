@@ -1,5 +1,6 @@
 #include "daemon/run_tables.h"
 
+#include <algorithm>
 #include <ostream>
 
 #include "daemon/metrics.h"
@@ -10,15 +11,30 @@
 
 namespace fandeck {
 
-Tables::Tables(LiveConfig& config, int width, int height, int rotation, std::ostream& log)
-    : config_(config), log_(log), width_(width), height_(height), rotation_(rotation),
-      table_(std::make_unique<Table>(options(config.current()))), attract_(attract(config.current().kiosk)),
-      tuio_(tuio(config.current().tuio)) {}
+std::size_t table_count(const Config& c) { return std::max<std::size_t>(1, c.tables.size()); }
 
-std::unique_ptr<TuioSender> Tables::tuio(const TuioSettings& t) const {
+Config table_config(const Config& config, std::size_t i) {
+  Config c = config;
+  if (i >= config.tables.size()) return c;
+  const TableSettings& t = config.tables[i];
+  if (t.rotation) c.display.rotation = *t.rotation;
+  if (t.calibration) c.touch.calibration = *t.calibration;
+  if (t.catalogue) c.catalogue = *t.catalogue;
+  return c;
+}
+
+Tables::Tables(LiveConfig& config, const std::vector<Size>& outputs, int rotation, std::ostream& log)
+    : config_(config), log_(log), rotation_(rotation) {
+  for (std::size_t i = 0; i < outputs.size(); ++i) {
+    slots_.push_back(Slot{outputs[i], nullptr, nullptr, nullptr});
+    configure(i, table_config(config.current(), i));
+  }
+}
+
+std::unique_ptr<TuioSender> Tables::tuio(const TuioSettings& t, std::size_t table) const {
   if (t.target.empty()) return nullptr;
   try {
-    return std::make_unique<TuioSender>(t.target);
+    return std::make_unique<TuioSender>(t.target, static_cast<int>(table));
   } catch (const std::exception& e) {
     log_ << "fandeck: tuio.target: " << e.what() << " (no TUIO)\n";
     return nullptr;
@@ -42,36 +58,48 @@ std::unique_ptr<Attract> Tables::attract(const KioskSettings& k) const {
 }
 
 void Tables::advance_to(std::int64_t now_us) {
-  attract_->advance(now_us, *table_);
-  table_->advance_to(now_us);
+  for (Slot& s : slots_) {
+    s.attract->advance(now_us, *s.table);
+    s.table->advance_to(now_us);
+  }
 }
 
-void Tables::feed(const TouchFrame& frame) {
+void Tables::feed(std::size_t i, const TouchFrame& frame) {
+  if (i >= slots_.size()) return;
+  Slot& s = slots_[i];
   if (metrics_)
     for (const Contact& c : frame.contacts)
       if (c.state == ContactState::down && !c.palm) metrics_->touch_down();
-  TouchFrame kept = attract_->touch(frame, *table_);
+  TouchFrame kept = s.attract->touch(frame, *s.table);
   if (kept.contacts.empty() && !frame.contacts.empty()) return;  // it only woke the table
-  table_->feed(kept);
-  if (tuio_) tuio_->send(kept, [this](const Contact& c) { return table_->normalised(c.nx, c.ny); });
+  s.table->feed(kept);
+  if (s.tuio) s.tuio->send(kept, [&s](const Contact& c) { return s.table->normalised(c.nx, c.ny); });
 }
 
-TableOptions Tables::options(const Config& config) const {
+TableOptions Tables::options(const Config& config, Size output) const {
   Config c = config;
   if (rotation_ >= 0) c.display.rotation = rotation_;
-  return table_options(c, width_, height_);
+  return table_options(c, output.width, output.height);
 }
 
 void Tables::watch(Schedule& schedule) const {
-  if (auto d = table_->next_deadline()) schedule.wake_by(*d);
-  if (auto d = attract_->next_deadline()) schedule.wake_by(*d);
+  for (const Slot& s : slots_) {
+    if (auto d = s.table->next_deadline()) schedule.wake_by(*d);
+    if (auto d = s.attract->next_deadline()) schedule.wake_by(*d);
+  }
 }
 
-void Tables::resize(int width, int height) {
-  width_ = width;
-  height_ = height;
-  const Rotation r = table_->options().rotation;
-  table_->resize(r.logical_width(width, height), r.logical_height(width, height));
+void Tables::resize(std::size_t i, int width, int height) {
+  if (i >= slots_.size()) return;
+  Slot& s = slots_[i];
+  s.output = {width, height};
+  const Rotation r = s.table->options().rotation;
+  s.table->resize(r.logical_width(width, height), r.logical_height(width, height));
+}
+
+void Tables::on_gesture(std::function<void(std::size_t, const Gesture&)> f) {
+  for (std::size_t i = 0; i < slots_.size(); ++i)
+    slots_[i].table->on_gesture = [f, i](const Gesture& g) { f(i, g); };
 }
 
 std::string Tables::reload() {
@@ -86,9 +114,23 @@ std::string Tables::reload() {
 }
 
 void Tables::apply(const Config& config) {
-  table_->reconfigure(options(config));
-  attract_ = attract(config.kiosk);
-  tuio_ = tuio(config.tuio);
+  // The screens were opened at start: a reload re-configures the tables it
+  // finds there, in order, and says what only a restart can change.
+  if (table_count(config) != slots_.size())
+    log_ << "fandeck: the reloaded configuration has " << table_count(config) << " table(s) for " << slots_.size()
+         << " open screen(s); outputs and touchscreens change on restart\n";
+  const std::size_t n = std::min(slots_.size(), table_count(config));
+  for (std::size_t i = 0; i < n; ++i) configure(i, table_config(config, i));
+}
+
+void Tables::configure(std::size_t i, const Config& config) {
+  Slot& s = slots_[i];
+  if (s.table)
+    s.table->reconfigure(options(config, s.output));  // keeps its on_gesture
+  else
+    s.table = std::make_unique<Table>(options(config, s.output));
+  s.attract = attract(config.kiosk);
+  s.tuio = tuio(config.tuio, i);
 }
 
 }  // namespace fandeck

@@ -11,6 +11,13 @@
 
 namespace fandeck {
 
+// What a touchscreen is known by: its name, its node, its udev ID_PATH (the
+// port it is plugged into; empty where udev has none). [[table]] sections
+// pick their touchscreen by these (daemon/touchscreen_route.h).
+struct TouchscreenId {
+  std::string name, node, id_path;
+};
+
 class TouchSource {
  public:
   virtual ~TouchSource() = default;

@@ -11,7 +11,7 @@
 
 namespace fandeck {
 
-TuioSender::TuioSender(const std::string& target) {
+TuioSender::TuioSender(const std::string& target, int instance) {
   const auto colon = target.rfind(':');
   if (colon == std::string::npos || colon == 0 || colon + 1 == target.size())
     throw std::runtime_error("expected host:port, got \"" + target.substr(0, 64) + "\"");
@@ -20,7 +20,8 @@ TuioSender::TuioSender(const std::string& target) {
   if (!address_) throw std::runtime_error("cannot address " + target);
   char name[256] = "localhost";
   gethostname(name, sizeof name - 1);
-  source_ = std::string("fandeck@") + name;
+  // TUIO 1.1's source is application[:instance]@address: a second table is fandeck:1.
+  source_ = std::string("fandeck") + (instance > 0 ? ":" + std::to_string(instance) : "") + "@" + name;
 }
 
 TuioSender::~TuioSender() { lo_address_free(static_cast<lo_address>(address_)); }

@@ -24,7 +24,8 @@ namespace fandeck {
 class TuioSender {
  public:
   // `target` is "host:port"; throws std::runtime_error("...") when it is not.
-  explicit TuioSender(const std::string& target);
+  // `instance`: the table's index, named in the source when above 0.
+  explicit TuioSender(const std::string& target, int instance = 0);
   ~TuioSender();
   TuioSender(const TuioSender&) = delete;
   TuioSender& operator=(const TuioSender&) = delete;

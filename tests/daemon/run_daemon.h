@@ -19,6 +19,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
+#include <vector>
 
 namespace fandeck::test {
 
@@ -98,7 +99,8 @@ struct Daemon {
   std::string sock, log, config;
   std::unique_ptr<NotifySocket> notify;
   bool ready = false;
-  explicit Daemon(const std::string& tag, const std::string& extra_config = "") {
+  // `args`: more of `fandeck run`'s options (--touch-recording FILE ...).
+  explicit Daemon(const std::string& tag, const std::string& extra_config = "", const std::vector<std::string>& args = {}) {
     const std::string base = "/tmp/fandeck-run-" + tag + "-" + std::to_string(::getpid());
     sock = base + ".sock";
     log = base + ".log";
@@ -110,7 +112,12 @@ struct Daemon {
       setenv("SDL_VIDEODRIVER", "offscreen", 1);
       setenv("NOTIFY_SOCKET", notify->path.c_str(), 1);
       freopen(log.c_str(), "w", stderr);
-      execl(FANDECK_BIN, "fandeck", "run", "--window", "--config", config.c_str(), "--control", sock.c_str(), nullptr);
+      std::vector<std::string> words{"fandeck", "run", "--window", "--config", config, "--control", sock};
+      words.insert(words.end(), args.begin(), args.end());
+      std::vector<char*> argv;
+      for (std::string& w : words) argv.push_back(w.data());
+      argv.push_back(nullptr);
+      execv(FANDECK_BIN, argv.data());
       _exit(127);
     }
     ready = notify->wait_for("READY=1");  // the socket is bound before the first frame
@@ -123,6 +130,15 @@ struct Daemon {
   }
   // The fan's state, asked for until `holds` is true of it; false if it
   // never is within `asks` answers (each answer is one turn of the loop).
+  // The whole `state` answer, asked for until `holds` is true of it.
+  template <typename Pred>
+  bool wait_reply(Pred holds, int asks = 20000) {
+    for (int i = 0; i < asks; ++i) {
+      const json reply = json::parse(ask(sock, "state"), nullptr, false);
+      if (reply.is_object() && reply.value("ok", false) && holds(reply)) return true;
+    }
+    return false;
+  }
   template <typename Pred>
   bool wait_state(Pred holds, int asks = 20000) {
     for (int i = 0; i < asks; ++i) {
