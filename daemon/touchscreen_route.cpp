@@ -9,11 +9,18 @@ namespace fandeck {
 
 namespace {
 
-// A node as the kernel names it: /dev/input/by-path/... and other links resolved.
+// A node as the kernel names it: /dev/input/by-path/... and other links
+// resolved, link by link (readlink; realpath allocates, and umockdev's
+// wrapper of it hands back memory free() refuses).
 std::string real_node(const std::string& node) {
+  std::filesystem::path p(node);
   std::error_code ec;
-  const auto p = std::filesystem::weakly_canonical(node, ec);
-  return ec ? node : p.string();
+  for (int hop = 0; hop < 40 && std::filesystem::is_symlink(p, ec); ++hop) {
+    const std::filesystem::path target = std::filesystem::read_symlink(p, ec);
+    if (ec) break;
+    p = (target.is_absolute() ? target : p.parent_path() / target).lexically_normal();
+  }
+  return p.lexically_normal().string();
 }
 
 }  // namespace

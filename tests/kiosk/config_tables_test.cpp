@@ -1,5 +1,9 @@
 // [[table]] sections: what they read, and which table a touchscreen maps to.
+#include <unistd.h>
+
 #include <catch2/catch.hpp>
+#include <filesystem>
+#include <fstream>
 
 #include "daemon/config.h"
 #include "daemon/run_tables.h"
@@ -88,4 +92,17 @@ TEST_CASE("with a single table every touchscreen is its own") {
 TEST_CASE("a configuration without [[table]] sections has no tables listed and keeps its defaults") {
   CHECK(parsed("").tables.empty());
   CHECK(parsed("") == default_config());
+}
+
+TEST_CASE("a [[table]] device given by a link (/dev/input/by-path/...) matches the node it points to") {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::temp_directory_path() / ("fandeck-route-" + std::to_string(::getpid()));
+  fs::create_directories(dir / "by-path");
+  std::ofstream(dir / "event5") << "";
+  fs::create_symlink("../event5", dir / "by-path" / "usb-panel-event");
+  const TouchscreenRoute route(parsed("[[table]]\noutput = 0\ntouchscreen.name_match = \"A\"\n[[table]]\noutput = 1\n"
+                                      "touchscreen.device = \"" + (dir / "by-path" / "usb-panel-event").string() + "\"\n"));
+  CHECK(route.table_for({"B", (dir / "event5").string(), ""}) == 1);
+  CHECK(route.table_for({"B", (dir / "event6").string(), ""}) == -1);
+  fs::remove_all(dir);
 }

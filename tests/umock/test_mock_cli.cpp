@@ -5,7 +5,12 @@
 
 #include <catch2/catch.hpp>
 #include <filesystem>
+#include <fstream>
 #include <iostream>
+#include <map>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
 
 #include "daemon/mt_decoder.h"
 #include "tests/umock/child.h"
@@ -147,4 +152,34 @@ TEST_CASE("fandeck record --seat records the seat's touchscreen until SIGTERM") 
   const Recording back = read_recording(out);
   CHECK(differ(touches(decode_all(back.device, back.events)), touches(decode_all(rec.device, rec.events)), 0) == "");
   std::filesystem::remove(out);
+}
+
+TEST_CASE("fandeck devices shows the table each touchscreen maps to, and none for a touchscreen no table names") {
+  SKIP_UNLESS(unavailable());
+  SKIP_UNLESS(no_udev_database());
+  Recording atmel = trace("evemu-devices_atmel-maxtouch_2finger-touch-release.evemu");
+  Recording ep = trace("evemu-devices_ep0430m09_2finger-scroll-down.evemu");
+  Recording dell = trace("evemu-devices_dell-canvas-touch_multi.evemu");
+  MockTouchscreen a(atmel.device, 8), b(ep.device, 9), c(dell.device, 10);
+  a.plug();
+  b.plug();
+  c.plug();
+  const std::string config = temp_path("tables.toml");
+  std::ofstream(config) << "[[table]]\noutput = 0\ntouchscreen.name_match = \"Atmel\"\n"
+                        << "[[table]]\noutput = 1\ntouchscreen.device = \"" << b.node() << "\"\n";
+  Child child({"devices", "--config", config});
+  const int status = child.finish();
+  INFO(child.out() << child.err());
+  REQUIRE(status == 0);
+  std::map<std::string, nlohmann::json> table_of;  // by name
+  std::istringstream lines(child.out());
+  for (std::string line; std::getline(lines, line);) {
+    const auto j = nlohmann::json::parse(line);
+    table_of[j["name"].get<std::string>()] = j["table"];
+  }
+  CHECK(table_of[atmel.device.name] == 0);
+  CHECK(table_of[ep.device.name] == 1);
+  REQUIRE(table_of.count(dell.device.name));
+  CHECK(table_of[dell.device.name].is_null());
+  std::remove(config.c_str());
 }
