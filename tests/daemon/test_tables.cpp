@@ -121,3 +121,38 @@ TEST_CASE("one table: every touchscreen is its own, whatever its name") {
   const json alone = replayed(taps, "");
   CHECK(d.wait_reply([&](const json& r) { return r["tables"].size() == 1 && close(r["state"]["fan"], alone); }));
 }
+
+TEST_CASE("full screen, a table whose output is not there or already shows another table stops the start, saying which") {
+  const std::string base = "/tmp/fandeck-tables-start-" + std::to_string(::getpid());
+  auto start = [&](const std::string& tables) {
+    std::ofstream(base + ".toml") << "[display]\nfullscreen = true\nrenderer = \"cpu\"\n" << tables;
+    return run("SDL_VIDEODRIVER=offscreen " + std::string(FANDECK_BIN) + " run --config " + base +
+               ".toml --control " + base + ".sock --exit-after-ms 0");
+  };
+  // SDL's offscreen driver has one display, named "0".
+  const auto missing = start("[[table]]\noutput = \"HDMI-A-9\"\n");
+  CHECK(missing.status == 1);
+  CHECK_THAT(missing.err, Catch::Contains("table 0: output \"HDMI-A-9\" is not connected (outputs: 0 "));
+  const auto twice = start("[[table]]\noutput = 0\ntouchscreen.name_match = \"A\"\n"
+                           "[[table]]\noutput = \"0\"\ntouchscreen.name_match = \"B\"\n");
+  CHECK(twice.status == 1);
+  CHECK_THAT(twice.err, Catch::Contains("table 1: display 0 already shows table 0"));
+  const auto fine = start("[[table]]\noutput = 0\n");
+  CHECK(fine.status == 0);
+  std::remove((base + ".toml").c_str());
+}
+
+TEST_CASE("a reload reaches every table: each takes its own section's new catalogue") {
+  Daemon d("tables-reload", two_tables);
+  REQUIRE(d.ready);
+  CHECK(json::parse(ask(d.sock, "state"))["tables"][1]["state"]["fan"]["blades"].size() == 3);
+  std::string changed = two_tables;
+  changed.replace(changed.find("label = \"Greys\"\ncolour = \"#808080\"\n"), 35, "label = \"Greys\"\ncolour = \"#808080\"\n"
+                  "[[table.catalogue.category]]\nlabel = \"Reds\"\ncolour = \"#aa0000\"\n");
+  std::ofstream(d.config) << "[display]\nwidth = 640\nheight = 400\nfullscreen = false\n" << changed;
+  CHECK(ask(d.sock, "reload") == R"({"ok":true})");
+  const json after = json::parse(ask(d.sock, "state"));
+  CHECK(after["tables"][0]["state"]["fan"]["blades"].size() == 12);
+  CHECK(after["tables"][1]["state"]["fan"]["blades"].size() == 4);
+  CHECK(after["tables"][1]["state"]["fan"]["blades"][3]["label"] == "Reds");
+}
