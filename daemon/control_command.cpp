@@ -26,6 +26,18 @@ std::string shown(std::string_view word) {
   return out;
 }
 
+// `table N COMMAND`: COMMAND, on table N.
+std::variant<ControlCommand, std::string> on_table(std::string_view line, const std::vector<std::string_view>& w) {
+  int table = -1;
+  auto [p, ec] = w.size() > 1 ? std::from_chars(w[1].data(), w[1].data() + w[1].size(), table)
+                              : std::from_chars_result{nullptr, std::errc::invalid_argument};
+  if (w.size() < 3 || ec != std::errc() || p != w[1].data() + w[1].size() || table < 0 || w[2] == "table")
+    return std::string("usage: table N COMMAND");
+  auto r = parse_control_command(line.substr(static_cast<std::size_t>(w[2].data() - line.data())));
+  if (auto* cmd = std::get_if<ControlCommand>(&r)) cmd->table = table;
+  return r;
+}
+
 }  // namespace
 
 std::variant<ControlCommand, std::string> parse_control_command(std::string_view line) {
@@ -35,6 +47,7 @@ std::variant<ControlCommand, std::string> parse_control_command(std::string_view
   }
   const std::vector<std::string_view> w = split_words(line);
   if (w.empty()) return std::string("empty command");
+  if (w[0] == "table") return on_table(line, w);
   using Verb = ControlCommand::Verb;
   ControlCommand cmd;
   const std::string_view verb = w[0];

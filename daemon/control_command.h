@@ -3,6 +3,9 @@
 //   open | close | lock on|off | grid on|off | reorient ID | state
 //   | screenshot PATH | reload | subscribe | metrics
 //
+// Any of them may start with `table N`: it acts on table N ([[table]]
+// order) instead of table 0.
+//
 // Words are separated by spaces or tabs; a trailing '\r' is ignored.
 #pragma once
 
@@ -18,6 +21,7 @@ struct ControlCommand {
   bool on = false;      // lock, grid
   int id = 0;           // reorient: the blade id
   std::string path;     // screenshot: where to write the PNG
+  int table = 0;        // `table N ...`: which table it acts on
 };
 
 // The command, or a one-line reason for the error reply.

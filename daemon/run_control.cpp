@@ -21,10 +21,12 @@ class Commands : public ControlHandler {
       : tables_(tables), display_(display), metrics_(metrics) {}
 
   nlohmann::json handle(const ControlCommand& c) override {
-    Table& table = tables_.table();
+    if (c.table < 0 || static_cast<std::size_t>(c.table) >= tables_.size()) return refuse("no table " + std::to_string(c.table));
+    const std::size_t i = static_cast<std::size_t>(c.table);
+    Table& table = tables_.table(i);
     Fan& fan = table.fan();
     const std::int64_t t = table.fan_now_us();
-    if (c.verb == ControlCommand::Verb::state) return state();  // a question changes nothing: no frame for it
+    if (c.verb == ControlCommand::Verb::state) return state(i);  // a question changes nothing: no frame for it
     display_.invalidate();  // a command may act on the fan: draw and step again
     table.poke();
     const Part cover{Part::Kind::cover, -1, -1};
@@ -43,7 +45,7 @@ class Commands : public ControlHandler {
       case ControlCommand::Verb::state: break;  // answered above
       case ControlCommand::Verb::screenshot: {
         std::string why;
-        if (!display_.screenshot(tables_, 0, c.path, &why)) return refuse(c.path + ": " + why);
+        if (!display_.screenshot(tables_, i, c.path, &why)) return refuse(c.path + ": " + why);
         return {{"ok", true}, {"path", c.path}};
       }
       case ControlCommand::Verb::reload:
@@ -60,9 +62,9 @@ class Commands : public ControlHandler {
   }
 
  private:
-  // Table 0's fields at the top (as before there were several), and every
-  // table in `tables`.
-  nlohmann::json state() const {
+  // Table `top`'s fields at the top (table 0's unless `table N state`, as
+  // before there were several), and every table in `tables`.
+  nlohmann::json state(std::size_t top) const {
     const PresentLatency& l = display_.latency();
     nlohmann::json all = nlohmann::json::array();
     for (std::size_t i = 0; i < tables_.size(); ++i) {
@@ -72,7 +74,7 @@ class Commands : public ControlHandler {
                      {"frames_presented", i < display_.size() ? display_.frames_presented(i) : 0},
                      {"state", to_json(tables_.table(i).snapshot())}});
     }
-    return {{"ok", true}, {"mode", to_string(tables_.mode())}, {"state", to_json(tables_.table().snapshot())},
+    return {{"ok", true}, {"mode", to_string(tables_.mode(top))}, {"state", to_json(tables_.table(top).snapshot())},
             {"latency_ms", {{"p50", l.p50()}, {"p99", l.p99()}}}, {"frames_presented", display_.frames_presented()},
             {"tables", std::move(all)}};
   }

@@ -156,3 +156,15 @@ TEST_CASE("a reload reaches every table: each takes its own section's new catalo
   CHECK(after["tables"][1]["state"]["fan"]["blades"].size() == 4);
   CHECK(after["tables"][1]["state"]["fan"]["blades"][3]["label"] == "Reds");
 }
+
+TEST_CASE("table N before a control command acts on that table only") {
+  Daemon d("tables-ctl", two_tables);
+  REQUIRE(d.ready);
+  CHECK(ask(d.sock, "table 1 grid on") == R"({"ok":true})");
+  CHECK(d.wait_reply([](const json& r) {
+    return r["tables"][1]["state"]["fan"]["grid"] == true && r["tables"][0]["state"]["fan"]["grid"] == false;
+  }));
+  CHECK(json::parse(ask(d.sock, "table 1 state"))["state"]["fan"]["grid"] == true);
+  CHECK(json::parse(ask(d.sock, "state"))["state"]["fan"]["grid"] == false);
+  CHECK_THAT(ask(d.sock, "table 2 open"), Catch::Contains("no table 2"));
+}

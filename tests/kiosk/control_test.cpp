@@ -134,6 +134,11 @@ TEST_CASE("control: parse every verb") {
   CHECK(ok("screenshot /tmp/a.png").path == "/tmp/a.png");
   CHECK(ok("reload").verb == Verb::reload);
   CHECK(ok("subscribe").verb == Verb::subscribe);
+  CHECK(ok("grid on").table == 0);
+  CHECK(ok("table 1 grid on").table == 1);
+  CHECK(ok("table 1 grid on").on);
+  CHECK(ok(" table\t2  reorient 3").id == 3);
+  CHECK(ok("table 0 state").verb == Verb::state);
 
   auto bad = [](std::string_view line) {
     auto r = parse_control_command(line);
@@ -152,6 +157,12 @@ TEST_CASE("control: parse every verb") {
   CHECK(bad("screenshot shot.png") == "screenshot: PATH must be absolute");
   CHECK(bad(std::string_view("open\0", 5)) == "malformed command (NUL byte)");
   CHECK(bad("\x01\xff") == "unknown command '\?\?'");
+  CHECK(bad("table") == "usage: table N COMMAND");
+  CHECK(bad("table 1") == "usage: table N COMMAND");
+  CHECK(bad("table x open") == "usage: table N COMMAND");
+  CHECK(bad("table -1 open") == "usage: table N COMMAND");
+  CHECK(bad("table 1 table 2 open") == "usage: table N COMMAND");
+  CHECK(bad("table 1 lock maybe") == "usage: lock on|off");
 }
 
 TEST_CASE("control: good commands reach the handler and get a one-line JSON reply") {
