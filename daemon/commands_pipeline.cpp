@@ -67,10 +67,12 @@ void add_replay_command(CLI::App& app, int* result) {
   auto* speed = p->add_option("--speed", rp.speed, "replay speed (1 = real time)");
   p->add_flag("--fast", rp.fast, "as fast as possible")->excludes(speed);
   p->add_flag("--until-rest", rp.until_rest, "after the last event, go on until the fan is at rest");
-  p->add_option("--fps", rp.fps, "frames per simulated second for --frames-dir (default 60)");
+  p->add_option("--fps", rp.fps, "frames per simulated second for --frames-dir and --trace-states (default 60)")
+      ->check(CLI::Range(1, 1000));
   p->add_option("--screenshot", rp.screenshot, "save the last frame as PNG");
   p->add_option("--frames-dir", rp.frames_dir, "save every frame as PNG into DIR");
   p->add_option("--dump-state", rp.dump_state, "write the fan's final state as JSON");
+  p->add_option("--trace-states", rp.trace_states, "write the fan's state at every frame as JSON lines");
   p->add_option("--tuio", rp.tuio, "also send every touch frame as TUIO 1.1 to HOST:PORT (UDP)");
   static int rp_rotation = -1;
   add_rotation_option(p, rp_rotation);

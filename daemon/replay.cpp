@@ -5,6 +5,7 @@
 #include <linux/input.h>
 
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -63,6 +64,75 @@ int open_output(const ReplayOptions& o, const Table& table, std::unique_ptr<Rend
   return exit_ok;
 }
 
+// The frames' simulated instants and everything shown or written at each.
+struct FrameOutputs {
+  const ReplayOptions& o;
+  Table& table;
+  std::unique_ptr<Renderer> renderer;
+  std::ofstream trace;  // --trace-states: one JSON line per frame
+  std::size_t frame_no = 0;
+
+  int open(std::ostream& err) {
+    if (const int failed = open_output(o, table, renderer, err); failed != exit_ok) return failed;
+    if (!o.trace_states.empty()) {
+      trace.open(o.trace_states);
+      if (!trace) {
+        err << o.trace_states << ": cannot write\n";
+        return exit_failure;
+      }
+    }
+    return exit_ok;
+  }
+
+  // The frame at `t_ms` on the recording's clock (`done`: the last one).
+  int frame(double t_ms, bool done, std::ostream& err) {
+    if (trace.is_open()) {
+      nlohmann::ordered_json line;
+      line["t_ms"] = std::round(t_ms * 1000) / 1000;
+      line["fan"] = to_json(table.snapshot())["fan"];
+      trace << line.dump() << '\n';
+      if (!trace) {
+        err << o.trace_states << ": cannot write\n";
+        return exit_failure;
+      }
+    }
+    if (!renderer || (o.frames_dir.empty() && o.headless && !done)) return exit_ok;
+    // The fan lives on the upright screen; the output shows it turned.
+    const Rotation r = table.options().rotation;
+    Overlay ov = on_output(table.overlay(), r, o.width, o.height);
+    renderer->draw(on_output(table.snapshot(), r, o.width, o.height), o.config.display.debug_overlay ? &ov : nullptr);
+    if (!o.frames_dir.empty()) {
+      char name[32];
+      std::snprintf(name, sizeof name, "/frame-%05zu.png", frame_no);
+      std::string why;
+      if (!renderer->save_png(o.frames_dir + name, &why)) {
+        err << o.frames_dir << name << ": " << why << '\n';
+        return exit_failure;
+      }
+    }
+    if (!o.headless) renderer->present();
+    ++frame_no;
+    return exit_ok;
+  }
+
+  int finish(std::int64_t t0, std::ostream& out, std::ostream& err) {
+    if (!o.screenshot.empty()) {
+      std::string why;
+      if (!renderer->save_png(o.screenshot, &why)) {
+        err << o.screenshot << ": " << why << '\n';
+        return exit_failure;
+      }
+      out << o.screenshot << '\n';
+    }
+    if (!o.dump_state.empty()) {
+      FanSnapshot s = table.snapshot();
+      s.t_ms = static_cast<double>(table.now_us() - t0) / 1000.0;
+      if (!write_text(o.dump_state, to_json(s).dump(), err)) return exit_failure;
+    }
+    return exit_ok;
+  }
+};
+
 }  // namespace
 
 int replay(const ReplayOptions& o, std::ostream& out, std::ostream& err) {
@@ -90,56 +160,29 @@ int replay(const ReplayOptions& o, std::ostream& out, std::ostream& err) {
     table.feed(f);
     if (tuio) tuio->send(f, [&](const Contact& c) { return table.normalised(c.nx, c.ny); });
   };
-  std::unique_ptr<Renderer> renderer;
-  if (const int failed = open_output(o, table, renderer, err); failed != exit_ok) return failed;
+  FrameOutputs output{o, table};
+  if (const int failed = output.open(err); failed != exit_ok) return failed;
 
   // The recording's span: up to its last event, touch data or not.
   const std::int64_t t0 = rec.events.empty() ? 0 : rec.events.front().t_us;
   const std::int64_t t_end = rec.events.empty() ? 0 : rec.events.back().t_us;
-  const std::int64_t frame_us = 1'000'000 / std::max(1, o.fps);
+  const std::int64_t fps = std::max(1, o.fps);
   const auto wall0 = std::chrono::steady_clock::now();
-  std::size_t next = 0, frame_no = 0;
+  std::size_t next = 0;
   table.advance_to(t0);
-  for (std::int64_t t = t0;; t += frame_us) {
+  for (std::int64_t k = 0;; ++k) {
+    const std::int64_t t = t0 + k * 1'000'000 / fps;  // no drift at fps that do not divide a second
     const std::int64_t target = o.until_rest ? t : std::min(t, t_end);
     while (next < frames.size() && frames[next].t_us <= target) feed(frames[next++]);
     table.advance_to(target);
     const bool done = target >= t_end && (!o.until_rest || table.at_rest() || target - t_end > 60'000'000);
-    if (renderer && (!o.frames_dir.empty() || !o.headless || done)) {
-      // The fan lives on the upright screen; the output shows it turned.
-      const Rotation r = table.options().rotation;
-      Overlay ov = on_output(table.overlay(), r, o.width, o.height);
-      renderer->draw(on_output(table.snapshot(), r, o.width, o.height), o.config.display.debug_overlay ? &ov : nullptr);
-      if (!o.frames_dir.empty()) {
-        char name[32];
-        std::snprintf(name, sizeof name, "/frame-%05zu.png", frame_no);
-        std::string why;
-        if (!renderer->save_png(o.frames_dir + name, &why)) {
-          err << o.frames_dir << name << ": " << why << '\n';
-          return exit_failure;
-        }
-      }
-      if (!o.headless) renderer->present();
-      ++frame_no;
-    }
+    if (const int failed = output.frame(static_cast<double>(target - t0) / 1000.0, done, err); failed != exit_ok)
+      return failed;
     if (done) break;
     if (!o.fast && o.speed > 0)
       std::this_thread::sleep_until(wall0 + std::chrono::microseconds(static_cast<std::int64_t>((t - t0) / o.speed)));
   }
-
-  if (!o.screenshot.empty()) {
-    std::string why;
-    if (!renderer->save_png(o.screenshot, &why)) {
-      err << o.screenshot << ": " << why << '\n';
-      return exit_failure;
-    }
-    out << o.screenshot << '\n';
-  }
-  if (!o.dump_state.empty()) {
-    FanSnapshot s = table.snapshot();
-    s.t_ms = static_cast<double>(table.now_us() - t0) / 1000.0;
-    if (!write_text(o.dump_state, to_json(s).dump(), err)) return exit_failure;
-  }
+  if (const int failed = output.finish(t0, out, err); failed != exit_ok) return failed;
   return rec.damage ? exit_bad_input : exit_ok;
 }
 

@@ -20,10 +20,13 @@ struct ReplayOptions {
   double speed = 1.0;        // wall-clock pacing; ignored with fast
   bool fast = false;         // as fast as the machine goes
   bool until_rest = false;   // go on after the last event until the fan rests
-  int fps = 60;              // simulated frame rate of --frames-dir and the window
+  int fps = 60;              // simulated frame rate of --frames-dir, --trace-states and the window
   std::string screenshot;    // PNG of the last frame
   std::string frames_dir;    // one PNG per frame
   std::string dump_state;    // JSON snapshot at the end
+  // One JSON line per frame: {"t_ms": recording time, "fan": what --dump-state
+  // writes as "fan"}; the last line is the recording's end (or rest).
+  std::string trace_states;
   std::string renderer;      // "gpu", "cpu", "auto"; empty: [display] renderer
   std::string tuio;          // "host:port": every frame out as TUIO 1.1 too
 };
