@@ -43,6 +43,7 @@ add_library(fandeck_daemon STATIC
   metrics.cpp
   tuio.cpp
   settings.cpp
+  fan_layout.cpp
   snapshot_json.cpp
   replay.cpp
   run.cpp

@@ -110,6 +110,10 @@ void read_fan(Section& root, FanSettings& f) {
   Section s(*t, "fan");
   s.number("pivot_x", f.pivot_x, 0, 1);
   s.number("pivot_y", f.pivot_y, 0, 1);
+  s.number("blade_length", f.blade_length, 0, 1, true);
+  s.number("blade_width", f.blade_width, 0, 1, true);
+  s.number("sub_blade_length", f.sub_blade_length, 0, 1, true);
+  s.number("sub_blade_width", f.sub_blade_width, 0, 1, true);
   s.number("blade_length_px", f.blade_length_px, 0, 10000, true);
   s.number("blade_width_px", f.blade_width_px, 0, 10000, true);
   s.number("sub_blade_length_px", f.sub_blade_length_px, 0, 10000, true);

@@ -15,6 +15,7 @@
 #include <string_view>
 #include <vector>
 
+#include "daemon/fan_layout.h"
 #include "gestures/recognizer_config.h"
 #include "physics/catalogue.h"
 #include "physics/fan.h"
@@ -25,19 +26,26 @@ namespace fandeck {
 // own type: physics/catalogue.h. The loader fills it.
 
 // The fan's design-time parameters, as plain numbers. The daemon maps them
-// onto the physics model's own parameter struct. Lengths are screen pixels
-// (the world unit of the fan), stiffnesses are the paper's sliders in [0, 1].
+// onto the physics model's own parameter struct. Sizes are fractions of the
+// screen (or pixels, the fan's world unit, where a `_px` key overrides one),
+// stiffnesses are the paper's sliders in [0, 1].
 // A float default as the decimal a config file writes (0.85f is not 0.85).
-inline double decimal(float v) { return std::round(static_cast<double>(v) * 1e6) / 1e6; }
+inline double decimal(double v) { return std::round(v * 1e6) / 1e6; }
 
 struct FanSettings {
-  // Layout on the screen: the kiosk's choice.
-  double pivot_x = 0.5;              // fan pivot, fraction of screen width
-  double pivot_y = 0.85;             // fan pivot, fraction of screen height
-  double blade_length_px = 420;
-  double blade_width_px = 84;
-  double sub_blade_length_px = 240;
-  double sub_blade_width_px = 56;
+  // Layout on the screen: the kiosk's choice. Fractions of the screen, so the
+  // fan looks the same on any size (daemon/fan_layout.h); a size in pixels,
+  // when set (> 0), overrides its fraction.
+  double pivot_x = FanLayout{}.pivot_x;  // fan pivot, fraction of screen width
+  double pivot_y = FanLayout{}.pivot_y;  // fan pivot, fraction of screen height
+  double blade_length = decimal(FanLayout{}.blade_length);  // fractions of the shorter side
+  double blade_width = decimal(FanLayout{}.blade_width);
+  double sub_blade_length = decimal(FanLayout{}.sub_length);
+  double sub_blade_width = decimal(FanLayout{}.sub_width);
+  double blade_length_px = 0;  // 0: from the fraction
+  double blade_width_px = 0;
+  double sub_blade_length_px = 0;
+  double sub_blade_width_px = 0;
   // Feel: the fan's own defaults (physics/fan.h), tuned by its scenario tests.
   double open_spacing_deg = decimal(FanParams{}.open_deg);  // between neighbours, fan open
   double lock_stiffness = decimal(FanParams{}.lock_strength);

@@ -2,6 +2,21 @@
 
 namespace fandeck {
 
+FanLayout layout_of(const FanSettings& f) {
+  FanLayout l;
+  l.pivot_x = f.pivot_x;
+  l.pivot_y = f.pivot_y;
+  l.blade_length = f.blade_length;
+  l.blade_width = f.blade_width;
+  l.sub_length = f.sub_blade_length;
+  l.sub_width = f.sub_blade_width;
+  l.blade_length_px = f.blade_length_px;
+  l.blade_width_px = f.blade_width_px;
+  l.sub_length_px = f.sub_blade_length_px;
+  l.sub_width_px = f.sub_blade_width_px;
+  return l;
+}
+
 TableOptions table_options(const Config& c, int output_width, int output_height) {
   TableOptions t;
   t.rotation = Rotation{c.display.rotation};
@@ -23,11 +38,8 @@ TableOptions table_options(const Config& c, int output_width, int output_height)
 
   const FanSettings& f = c.fan;
   FanParams& p = t.fan;
-  p.ring = {static_cast<float>(f.pivot_x * width), static_cast<float>(f.pivot_y * height)};
-  p.blade_length = static_cast<float>(f.blade_length_px);
-  p.blade_width = static_cast<float>(f.blade_width_px);
-  p.sub_length = static_cast<float>(f.sub_blade_length_px);
-  p.sub_width = static_cast<float>(f.sub_blade_width_px);
+  t.layout = layout_of(f);
+  t.layout->apply(p, width, height);
   p.lock_strength = static_cast<float>(f.lock_stiffness);
   p.reorient_strength = static_cast<float>(f.reorient_stiffness);
   p.grid_strength = static_cast<float>(f.grid_stiffness);

@@ -104,6 +104,7 @@ bool Table::at_rest() const {
 void Table::resize(int width, int height) {
   options_.width = width;
   options_.height = height;
+  if (options_.layout) options_.layout->apply(options_.fan, width, height);
   fan_->resize(static_cast<float>(width), static_cast<float>(height), fan_now_us());
   poke();
 }

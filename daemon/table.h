@@ -13,6 +13,7 @@
 #include <optional>
 
 #include "daemon/binding.h"
+#include "daemon/fan_layout.h"
 #include "daemon/rotation.h"
 #include "gestures/recognizer.h"
 #include "physics/fan.h"
@@ -30,6 +31,9 @@ struct TableOptions {
   Rotation rotation;
   RecognizerConfig gestures;
   FanParams fan;
+  // Where `fan`'s ring and sizes came from (table_options sets it): a new
+  // screen size lays them out again. None: `fan` is used as given.
+  std::optional<FanLayout> layout;
   Catalogue catalogue = demo_catalogue();
 };
 
@@ -57,7 +61,9 @@ class Table {
   // stepping a while, since the fan only reports motion once it has moved.
   void poke() { busy_until_us_ = now_us_ + 100'000; }
 
-  // The logical screen's new size.
+  // The logical screen's new size. The fan keeps its blades where they are
+  // (the grid re-flows); the next fan built (go_home, the attract loop) is
+  // laid out for the new size.
   void resize(int width, int height);
   const TableOptions& options() const { return options_; }
   // A panel position (normalised) on the upright screen, normalised: through
