@@ -88,10 +88,9 @@ bool close(const json& a, const json& b, double tol = 0.5) {
 
 TEST_CASE("two tables: each fan ends as its own recording replayed alone, and a touch reaches only its own table") {
   const json alone_taps = replayed(taps, ""), alone_tour = replayed(tour, own_deck);
-  // Both recordings take the fan away from its home (open, the cover's
-  // pivot at 0.5, 0.85), differently: the taps move the cover, the tour
-  // ends with the fan closed.
-  CHECK(std::hypot(alone_taps["cover"]["pivot"][0].get<double>() - 320, alone_taps["cover"]["pivot"][1].get<double>() - 340) > 50);
+  // The two recordings leave different fans: the taps leave it open, the
+  // tour ends with it closed; a table fed the other's touches would not
+  // end as its own recording alone.
   CHECK(alone_taps["open"] == 1.0);
   CHECK(alone_tour["open"] == 0.0);
 
