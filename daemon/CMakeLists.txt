@@ -60,13 +60,13 @@ target_link_libraries(fandeck_daemon PUBLIC
   PkgConfig::LIBEVDEV PkgConfig::LIBINPUT PkgConfig::LIBUDEV PkgConfig::MTDEV
   PkgConfig::LIBSYSTEMD yaml-cpp nlohmann_json::nlohmann_json CLI11::CLI11 prometheus-cpp::core PkgConfig::LIBLO)
 
-# The bundled tour recording for `fandeck demo`: found in the source tree
+# The bundled tour recordings for `fandeck demo` (scene 0, then the tour): found in the source tree
 # when run from a build, under <datadir>/fandeck once installed.
 target_compile_definitions(fandeck_daemon PRIVATE
   FANDECK_VERSION="${PROJECT_VERSION}"
   FANDECK_SOURCE_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
   FANDECK_INSTALLED_DATA="${CMAKE_INSTALL_FULL_DATADIR}/fandeck")
-install(FILES data/tour.yml fandeck-tuio.conf DESTINATION ${CMAKE_INSTALL_DATADIR}/fandeck)
+install(FILES data/tour.yml data/tour-scene0.yml fandeck-tuio.conf DESTINATION ${CMAKE_INSTALL_DATADIR}/fandeck)
 
 add_executable(fandeck main.cpp)
 target_link_libraries(fandeck PRIVATE fandeck_daemon)

@@ -21,8 +21,8 @@ const char* to_string(Mode m) {
   }
 }
 
-std::string bundled_tour() {
-  for (std::string p : {std::string(FANDECK_SOURCE_DATA) + "/tour.yml", std::string(FANDECK_INSTALLED_DATA) + "/tour.yml"})
+std::string bundled_recording(const std::string& name) {
+  for (std::string p : {std::string(FANDECK_SOURCE_DATA) + "/" + name, std::string(FANDECK_INSTALLED_DATA) + "/" + name})
     if (std::filesystem::exists(p)) return p;
   return {};
 }

@@ -31,9 +31,11 @@ struct AttractSettings {
   double blank_after_s = 0;    // 0: never
 };
 
-// The bundled tour recording (next to the sources in a build tree, under
+// A bundled recording (next to the sources in a build tree, under
 // <datadir>/fandeck once installed); empty if neither exists.
-std::string bundled_tour();
+std::string bundled_recording(const std::string& name);
+// The tour (scenes 1 to 5, magic on): `fandeck demo` and the attract loop.
+inline std::string bundled_tour() { return bundled_recording("tour.yml"); }
 
 class Attract {
  public:

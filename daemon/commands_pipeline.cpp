@@ -93,6 +93,40 @@ void add_replay_command(CLI::App& app, int* result) {
   });
 }
 
+// The recorded tour to PNGs: scene 0 (tour-scene0.yml, replayed with magic
+// off), then scenes 1 to 5 (tour.yml, magic on), one numbered sequence of
+// frames. Both were recorded for 1920x1080, the default size.
+int replay_tour(const std::string& renderer, int rotation, int fps, const std::string& out_dir) {
+  ReplayOptions scene0, tour;
+  scene0.input.path = bundled_recording("tour-scene0.yml");
+  tour.input.path = bundled_tour();
+  if (scene0.input.path.empty() || tour.input.path.empty()) {
+    std::cerr << "fandeck demo: the bundled tour recording is missing\n";
+    return exit_failure;
+  }
+  for (ReplayOptions* o : {&scene0, &tour}) {
+    o->headless = o->fast = o->until_rest = true;
+    o->renderer = renderer;
+    if (rotation >= 0) o->config.display.rotation = rotation;
+    o->fps = fps;
+    o->frames_dir = out_dir + "/frames";
+  }
+  scene0.config.fan.magic = false;  // the paper's scene 0: natural constraints only
+  tour.screenshot = out_dir + "/tour.png";
+  tour.dump_state = out_dir + "/state.json";
+  std::cerr << "fandeck demo: no touchscreen and display here; replaying " << scene0.input.path << " (magic off) and "
+            << tour.input.path << '\n';
+  std::ostringstream quiet;
+  ReplayResult first;
+  if (const int failed = replay(scene0, quiet, std::cerr, &first); failed != exit_ok) return failed;
+  tour.first_frame = first.frames;
+  const int code = replay(tour, quiet, std::cerr);
+  if (code == exit_ok)
+    std::cout << "fandeck demo: " << std::filesystem::absolute(tour.screenshot).string() << "\n"
+              << "fandeck demo: frames in " << std::filesystem::absolute(tour.frames_dir).string() << "\n";
+  return code;
+}
+
 void add_demo_command(CLI::App& app, int* result) {
   static std::string demo_out = "fandeck-demo";
   static bool demo_headless = false;
@@ -103,6 +137,9 @@ void add_demo_command(CLI::App& app, int* result) {
   d->add_option("--renderer", demo_renderer, "gpu, cpu or auto (default auto: the GPU headless where it can)")->check(renderers());
   static int demo_rotation = -1;
   add_rotation_option(d, demo_rotation);
+  static int demo_fps = 30;
+  d->add_option("--fps", demo_fps, "frames per second of the recorded tour's pictures (default 30)")
+      ->check(CLI::Range(1, 120));
   d->callback([result] {
     if (!demo_headless && display_available() && touchscreen_available()) {
       RunOptions live;
@@ -113,28 +150,7 @@ void add_demo_command(CLI::App& app, int* result) {
       *result = run(live, std::cerr);
       return;
     }
-    ReplayOptions tour;
-    tour.input.path = bundled_tour();
-    if (tour.input.path.empty()) {
-      std::cerr << "fandeck demo: the bundled tour recording is missing\n";
-      *result = exit_failure;
-      return;
-    }
-    tour.headless = tour.fast = tour.until_rest = true;
-    tour.renderer = demo_renderer;
-    if (demo_rotation >= 0) tour.config.display.rotation = demo_rotation;
-    // The tour was recorded for 1920x1080 (the default); PNG encoding
-    // dominates, so 5 frames a second keeps it to about half a minute.
-    tour.fps = 5;
-    tour.frames_dir = demo_out + "/frames";
-    tour.screenshot = demo_out + "/tour.png";
-    tour.dump_state = demo_out + "/state.json";
-    std::cerr << "fandeck demo: no touchscreen and display here; replaying " << tour.input.path << '\n';
-    std::ostringstream quiet;
-    *result = replay(tour, quiet, std::cerr);
-    if (*result == exit_ok)
-      std::cout << "fandeck demo: " << std::filesystem::absolute(tour.screenshot).string() << "\n"
-                << "fandeck demo: frames in " << std::filesystem::absolute(tour.frames_dir).string() << "\n";
+    *result = replay_tour(demo_renderer, demo_rotation, demo_fps, demo_out);
   });
 }
 

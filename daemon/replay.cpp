@@ -66,6 +66,7 @@ int open_output(const ReplayOptions& o, const Table& table, std::unique_ptr<Rend
 
 // The frames' simulated instants and everything shown or written at each.
 struct FrameOutputs {
+  FrameOutputs(const ReplayOptions& options, Table& t) : o(options), table(t) {}
   const ReplayOptions& o;
   Table& table;
   std::unique_ptr<Renderer> renderer;
@@ -103,7 +104,7 @@ struct FrameOutputs {
     renderer->draw(on_output(table.snapshot(), r, o.width, o.height), o.config.display.debug_overlay ? &ov : nullptr);
     if (!o.frames_dir.empty()) {
       char name[32];
-      std::snprintf(name, sizeof name, "/frame-%05zu.png", frame_no);
+      std::snprintf(name, sizeof name, "/frame-%05zu.png", o.first_frame + frame_no);
       std::string why;
       if (!renderer->save_png(o.frames_dir + name, &why)) {
         err << o.frames_dir << name << ": " << why << '\n';
@@ -135,7 +136,7 @@ struct FrameOutputs {
 
 }  // namespace
 
-int replay(const ReplayOptions& o, std::ostream& out, std::ostream& err) {
+int replay(const ReplayOptions& o, std::ostream& out, std::ostream& err, ReplayResult* result) {
   Recording rec;
   std::vector<TouchFrame> frames;
   try {
@@ -160,7 +161,7 @@ int replay(const ReplayOptions& o, std::ostream& out, std::ostream& err) {
     table.feed(f);
     if (tuio) tuio->send(f, [&](const Contact& c) { return table.normalised(c.nx, c.ny); });
   };
-  FrameOutputs output{o, table};
+  FrameOutputs output(o, table);
   if (const int failed = output.open(err); failed != exit_ok) return failed;
 
   // The recording's span: up to its last event, touch data or not.
@@ -182,6 +183,7 @@ int replay(const ReplayOptions& o, std::ostream& out, std::ostream& err) {
     if (!o.fast && o.speed > 0)
       std::this_thread::sleep_until(wall0 + std::chrono::microseconds(static_cast<std::int64_t>((t - t0) / o.speed)));
   }
+  if (result) result->frames = output.frame_no;
   if (const int failed = output.finish(t0, out, err); failed != exit_ok) return failed;
   return rec.damage ? exit_bad_input : exit_ok;
 }

@@ -23,6 +23,7 @@ struct ReplayOptions {
   int fps = 60;              // simulated frame rate of --frames-dir, --trace-states and the window
   std::string screenshot;    // PNG of the last frame
   std::string frames_dir;    // one PNG per frame
+  std::size_t first_frame = 0;  // the first frame's number in --frames-dir (frame-NNNNN.png)
   std::string dump_state;    // JSON snapshot at the end
   // One JSON line per frame: {"t_ms": recording time, "fan": what --dump-state
   // writes as "fan"}; the last line is the recording's end (or rest).
@@ -31,7 +32,11 @@ struct ReplayOptions {
   std::string tuio;          // "host:port": every frame out as TUIO 1.1 too
 };
 
+struct ReplayResult {
+  std::size_t frames = 0;  // frames drawn
+};
+
 // Returns an exit code; errors go to `err` as "path:line: reason".
-int replay(const ReplayOptions& options, std::ostream& out, std::ostream& err);
+int replay(const ReplayOptions& options, std::ostream& out, std::ostream& err, ReplayResult* result = nullptr);
 
 }  // namespace fandeck

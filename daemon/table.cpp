@@ -60,21 +60,34 @@ void Table::advance_to(std::int64_t t_us) {
     now_us_ = t_us;
   }
   if (t_us < now_us_) return;  // time never runs backwards
-  if (at_rest()) {
-    skew_us_ += t_us - now_us_;
-    now_us_ = t_us;
-    return;
-  }
   std::vector<Gesture> out;
   for (int guard = 0; guard < 1000; ++guard) {
     auto d = recognizer_->next_deadline();
     if (!d || *d > t_us) break;
-    fan_->advance_to(fan_time(*d));
+    step_to(*d);
     recognizer_->tick(*d, out);
     handle(out);
   }
-  fan_->advance_to(fan_time(t_us));
-  now_us_ = t_us;
+  step_to(t_us);
+}
+
+void Table::step_to(std::int64_t t_us) {
+  // Rest is looked for only every rest_grid_us of the fan's own clock: where
+  // idle time starts being skipped must not depend on how the caller chunks
+  // time (a replay at 30 or 125 frames a second, the live loop), or the
+  // same events would end in different states.
+  constexpr std::int64_t rest_grid_us = 10'000;
+  while (now_us_ < t_us) {
+    const std::int64_t fan_now = fan_now_us();
+    if (fan_now % rest_grid_us == 0 && at_rest()) {
+      skew_us_ += t_us - now_us_;
+      now_us_ = t_us;
+      return;
+    }
+    const std::int64_t next = (fan_now / rest_grid_us + 1) * rest_grid_us;
+    now_us_ = std::min(t_us, next + skew_us_);
+    fan_->advance_to(fan_now_us());
+  }
 }
 
 void Table::feed(const TouchFrame& frame) {

@@ -89,6 +89,7 @@ class Table {
   void build();
   glm::vec2 to_screen(double nx, double ny) const;
   void handle(std::vector<Gesture>& gestures);
+  void step_to(std::int64_t t_us);  // the fan to t_us, skipping from rest on
 
   TableOptions options_;
   std::array<double, 6> mapping_;  // panel-normalised -> logical-normalised: calibration, then rotation

@@ -62,15 +62,16 @@ TEST_CASE("after attract_after_s without a touch the tour plays; the first touch
   CHECK(home.open > 0.9f);
   k.at(10'000);
   CHECK(k.attract.mode() == Mode::attract);
-  // The tour's locked fan has been moved away from home by now.
-  CHECK(glm::length(k.at(10'000 + 9'500).cover.pivot - home.cover.pivot) > 100);
-  k.tap_cover(19'600, 1);
+  // The tour's locked fan has been moved away from home by now (its scene 2
+  // ends 17.2 s in: fandeck-make-tour prints the scenes, 800 ms ahead).
+  CHECK(glm::length(k.at(10'000 + 17'500).cover.pivot - home.cover.pivot) > 100);
+  k.tap_cover(27'600, 1);
   CHECK(k.attract.mode() == Mode::live);
-  FanSnapshot s = k.at(21'000);
+  FanSnapshot s = k.at(29'000);
   CHECK(glm::length(s.cover.pivot - home.cover.pivot) < 1);
   CHECK(s.open > 0.9f);  // the tap that stopped the loop did not close the fan
-  k.tap_cover(21'000, 2);
-  CHECK(k.at(23'000).open < 0.1f);  // the next tap does
+  k.tap_cover(29'000, 2);
+  CHECK(k.at(31'000).open < 0.1f);  // the next tap does
   CHECK(k.attract.mode() == Mode::live);
 }
 

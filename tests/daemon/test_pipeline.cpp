@@ -1,5 +1,5 @@
 // The whole pipeline (decoder -> recogniser -> binding -> fan) on the
-// bundled tour and on the real traces, and `fandeck replay` end to end.
+// bundled tour (scene by scene: test_tour.cpp) and on the real traces, and `fandeck replay` end to end.
 #include <catch2/catch.hpp>
 #include <fstream>
 #include <sstream>
@@ -27,50 +27,7 @@ std::string slurp(const std::string& path) {
   return s.str();
 }
 
-int detached(const FanSnapshot& s) {
-  int n = 0;
-  for (auto& b : s.blades) n += !b.attached;
-  return n;
-}
-
 }  // namespace
-
-TEST_CASE("the bundled tour does what it says, scene by scene") {
-  Recording rec = read_recording(tour);
-  REQUIRE_FALSE(rec.damage);
-  auto frames = decode_all(rec.device, rec.events);
-  Table table(table_options(default_config(), 1920, 1080));
-  std::size_t next = 0;
-  auto at = [&](std::int64_t ms) {  // recording time (the first touch is at 0)
-    while (next < frames.size() && frames[next].t_us <= ms * 1000) table.feed(frames[next++]);
-    table.advance_to(ms * 1000);
-    return table.snapshot();
-  };
-  // Scene ends as fandeck-make-tour prints them, less its 800 ms lead-in
-  // and 40 ms (the next scene's first touch comes at the printed time).
-  CHECK(at(1456).open < 0.1f);  // tapped the cover: closed
-  CHECK(at(3152).open > 0.9f);  // and open again
-  FanSnapshot s = at(7104);     // tapped blade 3: bloom
-  CHECK(s.blades[3].expanded);
-  const glm::vec2 cover0 = s.cover.pivot;
-  s = at(8808);                 // two fingers moved and turned the locked fan
-  CHECK(s.locked);
-  CHECK(glm::length(s.cover.pivot - cover0) > 100);
-  s = at(10300);                // let go
-  CHECK_FALSE(s.locked);
-  CHECK_FALSE(at(11504).blades[3].expanded);  // tapped blade 3 again: fold
-  s = at(13320);                // pulled blade 9 off while holding the cover
-  CHECK_FALSE(s.blades[9].attached);
-  CHECK(detached(s) == 1);
-  s = at(15472);                // flicked back: the lucky shot docked it
-  CHECK(s.blades[9].attached);
-  CHECK(at(18880).grid);        // long press on the cover: the grid
-  s = at(22288);                // and back
-  CHECK_FALSE(s.grid);
-  CHECK(detached(s) == 0);
-  for (int i = 0; i < 400 && !table.at_rest(); ++i) table.advance_to(table.now_us() + 50'000);
-  CHECK(table.at_rest());       // and then it rests: the daemon may idle
-}
 
 TEST_CASE("fandeck replay: the same state and the same pixels at any speed") {
   const std::string bin = FANDECK_BIN, out = "/tmp/fandeck-replay-" + std::to_string(::getpid());

@@ -3,33 +3,17 @@
 
 #include <catch2/catch.hpp>
 #include <cstdio>
-#include <fstream>
-#include <sstream>
-
-#include <nlohmann/json.hpp>
 
 #include "daemon/recording.h"
+#include "json_lines.h"
 #include "trace_util.h"
 
 using namespace fandeck;
 using fandeck::test::run;
 using fandeck::test::trace;
 
-namespace {
-
-std::vector<nlohmann::json> json_lines(const std::string& path) {
-  std::vector<nlohmann::json> lines;
-  std::ifstream in(path);
-  for (std::string line; std::getline(in, line);) lines.push_back(nlohmann::json::parse(line));
-  return lines;
-}
-
-nlohmann::json json_file(const std::string& path) {
-  std::ifstream in(path);
-  return nlohmann::json::parse(in);
-}
-
-}  // namespace
+using fandeck::test::json_file;
+using fandeck::test::json_lines;
 
 TEST_CASE("replay --trace-states writes the --dump-state fan at every frame on the recording's clock") {
   const std::string bin = FANDECK_BIN, out = "/tmp/fandeck-trace-states-" + std::to_string(::getpid());

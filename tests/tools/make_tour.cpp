@@ -1,204 +1,222 @@
-// fandeck-make-tour OUT.yml: writes the bundled demo recording.
+// fandeck-make-tour TOUR.yml SCENE0.yml [PICTURE.png]: writes the bundled
+// demo recordings (and the README picture: the grouped fan, bloomed, drawn
+// by the CPU reference renderer at the end of scene 2's leafing).
 //
-// A scripted visitor tours the fan: close and open it, leaf a blade, bloom a category,
-// lock the fan with two fingers and move it, fold the category, tear a blade
-// off while holding the cover and flick it back (a lucky shot), then the grid
-// and back. The visitor looks before touching: every touch point is taken
-// from the live fan (a Table fed the very frames being recorded), so the
-// recording stays right for the fan's geometry. It prints when each scene
-// ends and the state it left, for the tests.
-#include <cmath>
-#include <cstdio>
+// SCENE0.yml is the paper's scene 0, for a fan with magic off: blades
+// leafed across each other, a tap and a drag on the cover. TOUR.yml is
+// scenes 1 to 5 with magic on: tap and cover-drag open, leaf and group
+// blades, bloom a category and leaf its sub-blades, lock with two fingers
+// and move keeping the grouping, re-orient by a double tap, tear a blade off
+// with the cover held, re-attach it by hand and by a lucky-shot toss, the
+// grid and back, and last a bloom of the grouped fan.
+// `fandeck demo` replays SCENE0 with `[fan] magic = false`, then TOUR.
+//
+// It prints when each scene ends and the state it left, for a person; the
+// tests read the states back from `fandeck replay --trace-states`.
 #include <fstream>
-#include <functional>
-#include <map>
+#include <string>
 
-#include <glm/geometric.hpp>
+#include "renderer/renderer.h"
 
-#include "daemon/config.h"
-#include "daemon/mt_decoder.h"
-#include "daemon/settings.h"
-#include "daemon/table.h"
-#include "tests/tools/touch_panel.h"
+#include "tests/tools/tour_visitor.h"
 
 using namespace fandeck;
+using namespace fandeck::test;
 
 namespace {
 
-constexpr int W = 1920, H = 1080;
-constexpr std::int64_t frame_us = 8000;  // a 125 Hz panel
+glm::vec2 ring(Visitor& v) { return v.look().cover.pivot; }
 
-struct Visitor {
-  test::TouchPanel panel{W, H, 4};
-  Table table{table_options(default_config(), W, H)};
-  std::unique_ptr<MtDecoder> decoder;
-  std::size_t fed = 0;
-  std::int64_t t = 0;
-  std::map<int, glm::vec2> fingers;
-  int next_id = 100;
+// Scene 0, magic off: the blades turn freely but nothing helps.
+void scene0(Visitor& v) {
+  v.during(800);
+  v.say("scene 0: magic off, the fan rests");
+  v.arc(v.on(blade(6), 0.85f), ring(v), 0.7f, 1000, 100);  // leaf blade 6 across its neighbours
+  v.during(1200);
+  v.say("leafed blade 6 past its neighbours");
+  v.tap(v.on(cover(), 0.7f));  // no spring-loaded open or close
+  v.during(1000);
+  v.say("tapped the cover");
+  const glm::vec2 c = v.on(cover(), 0.7f);
+  const int id = v.down(c);  // an ordinary spring: the cover lags the finger
+  v.during(700, [&](float u) { v.fingers[id] = c + u * glm::vec2{0, -120}; });
+  v.up(id);
+  v.during(1500);
+  v.say("dragged the cover");
+}
 
-  Visitor() { decoder = std::make_unique<MtDecoder>(panel.recording().device); }
+// Scene 1: a tap on the cover closes and opens the fan; so does a drag of
+// the cover away from the first blade.
+void scene1(Visitor& v) {
+  v.during(800);
+  v.say("scene 1: the fan rests open");
+  v.tap(v.on(cover(), 0.7f));
+  v.during(1400);
+  v.say("tapped the cover: closed");
+  v.tap(v.on(cover(), 0.7f));
+  v.during(1600);
+  v.say("tapped the cover: open");
+  v.tap(v.on(cover(), 0.7f));
+  v.during(1400);
+  v.say("tapped the cover: closed");
+  // Counter-clockwise: away from the first blade, which stays stacked.
+  v.arc(v.on(cover(), 0.8f), ring(v), -0.35f, 900, 200);
+  v.during(1400);
+  v.say("dragged the cover: open");
+}
 
-  void tick() {
-    panel.frame(t, fingers);
-    auto& ev = panel.recording().events;
-    for (; fed < ev.size(); ++fed)
-      if (auto f = decoder->feed(ev[fed])) table.feed(*f);
-    table.advance_to(t);
-    t += frame_us;
-  }
-  // Runs for `ms`, calling `at(u)` with u from 0 to 1 before each frame.
-  void during(int ms, const std::function<void(double)>& at = {}) {
-    const std::int64_t start = t, end = t + ms * 1000LL;
-    while (t < end) {
-      if (at) at(static_cast<double>(t - start) / static_cast<double>(end - start));
-      tick();
-    }
-  }
-  int down(glm::vec2 p) {
-    fingers[next_id] = p;
-    return next_id++;
-  }
-  void up(int id) { fingers.erase(id); }
 
-  // A point on `part` that the fan's own hit test agrees is on it.
-  glm::vec2 on(Part part, float along) {
-    FanSnapshot s = table.snapshot();
-    const BladeSnapshot& b = part.kind == Part::Kind::cover ? s.cover : s.blades[static_cast<std::size_t>(part.blade)];
-    for (float f : {along, along - 0.1f, along + 0.05f, along - 0.2f, along - 0.3f, 0.5f, 0.95f}) {
-      glm::vec2 p = b.pivot + f * (b.tip - b.pivot);
-      if (table.fan().hit_test(p) == part) return p;
-    }
-    std::fprintf(stderr, "make-tour: at %.0f ms no point of part %d/%d is on it\n", t / 1000.0,
-                 static_cast<int>(part.kind), part.blade);
-    return b.pivot + along * (b.tip - b.pivot);
-  }
-  void tap(glm::vec2 p, int ms = 90) {
-    int id = down(p);
-    during(ms);
-    up(id);
-  }
-  void say(const char* scene) {
-    FanSnapshot s = table.snapshot();
-    int detached = 0, expanded = 0;
-    for (auto& b : s.blades) {
-      detached += !b.attached;
-      expanded += b.expanded;
-    }
-    std::printf("%8.1f ms  %-32s open %.2f locked %d grid %d detached %d expanded %d cover (%.0f, %.0f) %.1f deg\n",
-                t / 1000.0, scene, s.open, s.locked, s.grid, detached, expanded, s.cover.pivot.x, s.cover.pivot.y,
-                s.cover.angle_deg);
-  }
-};
+void take_picture(Visitor& v, const std::string& path) {
+  RendererOptions o;
+  o.width = Visitor::W;
+  o.height = Visitor::H;
+  std::string why;
+  auto renderer = Renderer::create(o, &why);
+  if (renderer) renderer->draw(v.look());
+  if (!renderer || !renderer->save_png(path, &why)) std::fprintf(stderr, "make-tour: %s: %s\n", path.c_str(), why.c_str());
+}
 
-Part cover() { return {Part::Kind::cover, -1, -1}; }
-Part blade(int i) { return {Part::Kind::blade, i, -1}; }
+// Scene 2: leaf two blades into a grouping, bloom a category and leaf one of
+// its sub-blades; then hold the cover with two fingers and move and turn the
+// locked fan: the grouping goes with it.
+void scene2(Visitor& v, const std::string& picture) {
+  v.arc(v.on(blade(7), 0.85f), ring(v), 0.09f, 600);   // 5 degrees toward blade 8
+  v.during(900);
+  v.arc(v.on(blade(4), 0.85f), ring(v), -0.09f, 600);  // and blade 4 toward blade 3
+  v.during(1200);
+  v.say("scene 2: leafed blades 7 and 4");
+  v.tap(v.on(blade(2), 0.9f));  // bloom, once the double-tap window closes
+  v.during(1800);
+  v.say("tapped blade 2: bloom");
+  v.arc(v.on(sub_blade(2, 5), 0.85f), ring(v), 0.07f, 500);
+  v.during(1200);
+  v.say("leafed sub-blade 2/5");
+  if (!picture.empty()) take_picture(v, picture);
 
-glm::vec2 rotate(glm::vec2 v, float rad) {
-  return {v.x * std::cos(rad) - v.y * std::sin(rad), v.x * std::sin(rad) + v.y * std::cos(rad)};
+  const glm::vec2 a = v.on(cover(), 0.45f), b = v.on(cover(), 0.8f), c = 0.5f * (a + b);
+  const int ia = v.down(a), ib = v.down(b);
+  v.during(300);
+  v.say("two fingers on the cover: locked");
+  const glm::vec2 shift{160, -60};
+  const float turn = 0.21f;  // 12 degrees
+  v.during(1400, [&](float u) {
+    v.fingers[ia] = c + u * shift + rotate(a - c, u * turn);
+    v.fingers[ib] = c + u * shift + rotate(b - c, u * turn);
+  });
+  v.during(400);
+  v.say("moved and turned the locked fan");
+  v.up(ia);
+  v.up(ib);
+  v.during(1400);
+  v.say("let go");
+}
+
+// Scene 3: a double tap on a blade turns the fan to present it.
+void scene3(Visitor& v) {
+  const glm::vec2 p = v.on(blade(9), 0.9f);
+  v.tap(p, 70);
+  v.during(120);
+  v.tap(p, 70);
+  v.during(2500);
+  v.say("scene 3: double-tapped blade 9");
+  v.tap(v.on(blade(2), 0.9f));  // fold the bloom
+  v.during(1500);
+  v.say("tapped blade 2: fold");
+}
+
+// Scene 4: tear blade 10 off while a finger holds the cover (a small jerk),
+// bring it back by hand, tear it off again and toss it back (a lucky shot).
+void tear_off(Visitor& v, int b) {
+  const int hold = v.down(v.on(cover(), 0.6f));
+  v.during(150);
+  const FanSnapshot s = v.look();
+  const glm::vec2 p = v.on(blade(b), 0.9f);
+  const glm::vec2 out = glm::normalize(s.blades[b].tip - s.blades[b].pivot) * 260.0f;
+  const int id = v.down(p);
+  v.during(500, [&](float u) { v.fingers[id] = p + u * out; });
+  v.during(100);
+  v.up(id);
+  v.during(150);
+  v.up(hold);
+  v.during(900);
+}
+
+// Carries the detached blade `b`, gripped near its hinge, so the hinge
+// comes onto the ring, looking at it every frame, and lets go there.
+void carry_home(Visitor& v, int b) {
+  const int id = v.down(v.on(blade(b), 0.2f));
+  v.during(1200, [&](float) {
+    const FanSnapshot s = v.look();
+    const glm::vec2 miss = s.cover.pivot - s.blades[b].pivot;
+    const float step = std::min(0.3f * glm::length(miss), 10.0f);  // slowing down near it
+    if (step > 0.5f) v.fingers[id] += step * glm::normalize(miss);
+  });
+  v.during(300);
+  v.up(id);
+}
+
+void scene4(Visitor& v) {
+  tear_off(v, 10);
+  v.say("scene 4: pulled blade 10 off the ring");
+  carry_home(v, 10);
+  v.during(1200);
+  v.say("carried blade 10 back by hand");
+  tear_off(v, 10);
+  v.say("pulled blade 10 off again");
+  // Toss it back toward the ring: the lucky shot docks it.
+  const FanSnapshot s = v.look();
+  const BladeSnapshot& b = s.blades[10];
+  const glm::vec2 grab = 0.5f * (b.pivot + b.tip);
+  const glm::vec2 dir = glm::normalize(s.cover.pivot - grab);
+  const int id = v.down(grab);
+  v.during(40);
+  v.during(110, [&](float u) { v.fingers[id] = grab + u * 150.0f * dir; });
+  v.up(id);
+  v.during(2000);
+  v.say("tossed blade 10 back: lucky shot");
+}
+
+// Scene 5: a long press on the cover flies the blades into the grid, another
+// flies them back; last, the grouped fan blooms a category (the picture).
+void scene5(Visitor& v) {
+  int id = v.down(v.on(cover(), 0.7f));
+  v.during(900);
+  v.up(id);
+  v.during(2500);
+  v.say("scene 5: long press: grid");
+  id = v.down(v.on(cover(), 0.6f));
+  v.during(900);
+  v.up(id);
+  v.during(2500);
+  v.say("long press: back to the fan");
+  v.tap(v.on(blade(5), 0.9f));
+  v.during(2000);
+  v.say("tapped blade 5: bloom (the picture)");
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  if (argc != 2) {
-    std::fprintf(stderr, "usage: fandeck-make-tour OUT.yml\n");
+  if (argc != 3 && argc != 4) {
+    std::fprintf(stderr, "usage: fandeck-make-tour TOUR.yml SCENE0.yml [PICTURE.png]\n");
     return 1;
   }
-  Visitor v;
-  v.during(800);
-  v.say("start (the fan rests open)");
+  Config off = default_config();
+  off.fan.magic = false;
+  Visitor zero(off);
+  scene0(zero);
+  zero.panel.idle_until(zero.t + 500'000);
 
-  v.tap(v.on(cover(), 0.7f));  // close
-  v.during(1400);
-  v.say("tapped the cover: closed");
-  v.tap(v.on(cover(), 0.7f));  // open again
-  v.during(1600);
-  v.say("tapped the cover: open");
-
-  {  // leaf: drag blade 7 sideways, along its arc
-    const glm::vec2 a = v.on(blade(7), 0.85f);
-    const glm::vec2 side = glm::normalize(rotate(a - v.table.snapshot().cover.pivot, 1.5708f)) * 140.0f;
-    const int id = v.down(a);
-    v.during(700, [&](double u) { v.fingers[id] = a + static_cast<float>(u) * side; });
-    v.during(150);
-    v.up(id);
-    v.during(1200);
-    v.say("leafed blade 7");
-  }
-
-  v.tap(v.on(blade(3), 0.9f));  // bloom, once the double-tap window closes
-  v.during(1800);
-  v.say("tapped blade 3: bloom");
-
-  {  // lock with two fingers on the cover, then move and turn the fan
-    const glm::vec2 a = v.on(cover(), 0.45f), b = v.on(cover(), 0.8f);
-    const glm::vec2 c = 0.5f * (a + b);
-    const int ia = v.down(a), ib = v.down(b);
-    v.during(300);
-    v.say("two fingers on the cover");
-    const glm::vec2 shift{150, -50};
-    const float turn = 0.21f;  // 12 degrees
-    v.during(1200, [&](double u) {
-      const float k = static_cast<float>(u);
-      v.fingers[ia] = c + k * shift + rotate(a - c, k * turn);
-      v.fingers[ib] = c + k * shift + rotate(b - c, k * turn);
-    });
-    v.during(200);
-    v.say("moved and turned the locked fan");
-    v.up(ia);
-    v.up(ib);
-    v.during(1400);
-    v.say("let go");
-  }
-
-  v.tap(v.on(blade(3), 0.9f));  // fold
-  v.during(1200);
-  v.say("tapped blade 3: fold");
-
-  {  // tear blade 9 off while holding the cover
-    const int hold = v.down(v.on(cover(), 0.6f));
-    v.during(150);
-    FanSnapshot s = v.table.snapshot();
-    const glm::vec2 p = v.on(blade(9), 0.9f);
-    const glm::vec2 out = glm::normalize(s.blades[9].tip - s.blades[9].pivot) * 300.0f;
-    const int id = v.down(p);
-    v.during(500, [&](double u) { v.fingers[id] = p + static_cast<float>(u) * out; });
-    v.during(100);
-    v.up(id);
-    v.during(150);
-    v.up(hold);
-    v.during(900);
-    v.say("pulled blade 9 off the ring");
-
-    // Flick it back toward the ring: the lucky shot docks it.
-    s = v.table.snapshot();
-    const BladeSnapshot& b = s.blades[9];
-    const glm::vec2 grab = 0.5f * (b.pivot + b.tip);
-    const glm::vec2 dir = glm::normalize(s.cover.pivot - grab);
-    const int fl = v.down(grab);
-    v.during(40);
-    v.during(110, [&](double u) { v.fingers[fl] = grab + static_cast<float>(u) * 150.0f * dir; });
-    v.up(fl);
-    v.during(2000);
-    v.say("flicked blade 9 back");
-  }
-
-  {  // the grid and back: long presses on the cover
-    int id = v.down(v.on(cover(), 0.7f));
-    v.during(900);
-    v.up(id);
-    v.during(2500);
-    v.say("long press: grid");
-    id = v.down(v.on(cover(), 0.6f));
-    v.during(900);
-    v.up(id);
-    v.during(2500);
-    v.say("long press: back to the fan");
-  }
+  Visitor v(default_config());
+  scene1(v);
+  scene2(v, argc == 4 ? argv[3] : "");
+  scene3(v);
+  scene4(v);
+  scene5(v);
   v.panel.idle_until(v.t + 500'000);
 
-  std::ofstream out(argv[1]);
-  write_libinput_record(v.panel.recording(), out);
-  return out ? 0 : 1;
+  std::ofstream tour(argv[1]), first(argv[2]);
+  write_libinput_record(v.panel.recording(), tour);
+  write_libinput_record(zero.panel.recording(), first);
+  return tour && first ? 0 : 1;
 }
