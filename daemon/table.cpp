@@ -77,11 +77,19 @@ void Table::step_to(std::int64_t t_us) {
   // time (a replay at 30 or 125 frames a second, the live loop), or the
   // same events would end in different states.
   constexpr std::int64_t rest_grid_us = 10'000;
+  // Further behind than this is a stall (a clock jump): one call, and the
+  // world's own catch-up bound decides what is stepped and what skipped.
+  constexpr std::int64_t stall_us = 10'000'000;
   while (now_us_ < t_us) {
     const std::int64_t fan_now = fan_now_us();
     if (fan_now % rest_grid_us == 0 && at_rest()) {
       skew_us_ += t_us - now_us_;
       now_us_ = t_us;
+      return;
+    }
+    if (t_us - now_us_ > stall_us) {
+      now_us_ = t_us;
+      fan_->advance_to(fan_now_us());
       return;
     }
     const std::int64_t next = (fan_now / rest_grid_us + 1) * rest_grid_us;
