@@ -71,13 +71,13 @@ if(LIBDRM_FOUND)
   target_compile_definitions(fandeck_daemon PRIVATE FANDECK_HAVE_LIBDRM=1)
 endif()
 
-# The bundled tour recording for `fandeck demo`: found in the source tree
+# The bundled tour recordings for `fandeck demo` (scene 0, then the tour): found in the source tree
 # when run from a build, under <datadir>/fandeck once installed.
 target_compile_definitions(fandeck_daemon PRIVATE
   FANDECK_VERSION="${PROJECT_VERSION}"
   FANDECK_SOURCE_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
   FANDECK_INSTALLED_DATA="${CMAKE_INSTALL_FULL_DATADIR}/fandeck")
-install(FILES data/tour.yml fandeck-tuio.conf DESTINATION ${CMAKE_INSTALL_DATADIR}/fandeck)
+install(FILES data/tour.yml data/tour-scene0.yml fandeck-tuio.conf DESTINATION ${CMAKE_INSTALL_DATADIR}/fandeck)
 
 add_executable(fandeck main.cpp)
 target_link_libraries(fandeck PRIVATE fandeck_daemon)
