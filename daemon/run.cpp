@@ -40,9 +40,12 @@ bool round(Schedule& schedule, Sources& sources, Tables& tables, Display& displa
   display.watch(schedule, tables);
   control.watch(schedule);
   schedule.wait();
-  // Bring the tables to now before anything acts on them.
-  tables.advance_to(schedule.now());
+  // Touches first, at their own stamps: a frame the device sent before a
+  // timeout that woke us must reach the recogniser before that timeout
+  // fires (a second tap already queued is a double tap, as in a replay).
+  // Then the tables come to now, before anything else acts on them.
   if (const std::int64_t t = sources.dispatch(schedule, tables); t >= 0) display.touched(t);
+  tables.advance_to(schedule.now());
   bool running = control.dispatch(schedule);
   running = display.pump(tables) && running;
   display.frame(tables);

@@ -41,6 +41,7 @@ class Sources {
   std::unique_ptr<TouchSource> touch_;
   std::int64_t next_retry_us_ = 0;
   bool said_waiting_ = false;
+  bool unread_ = false;  // opened and not read yet
   int slot_ = -1;
   std::vector<TouchFrame> frames_;
   bool was_connected_ = false;

@@ -9,7 +9,7 @@ endif()
 pkg_get_variable(UMOCKDEV_LIBDIR umockdev-1.0 libdir)
 
 add_executable(test-umock main.cpp evdev_state.cpp mock_touchscreen.cpp live_frames.cpp
-               child.cpp test_mock_sources.cpp test_mock_hotplug.cpp test_mock_cli.cpp ../daemon/trace_util.cpp)
+               child.cpp test_mock_sources.cpp test_mock_hotplug.cpp test_mock_cli.cpp test_mock_run.cpp ../daemon/trace_util.cpp)
 target_include_directories(test-umock PRIVATE ${PROJECT_SOURCE_DIR}/tests/daemon)
 target_link_libraries(test-umock PRIVATE Catch2::Catch2 fandeck_daemon PkgConfig::UMOCKDEV util)
 add_dependencies(test-umock fandeck)

@@ -212,7 +212,7 @@ bool MockTouchscreen::wait_taken(const Pump& pump) {
 }
 
 bool MockTouchscreen::write_frame(const std::vector<RawEvent>& frame, const Pump& pump) {
-  if (base_us_ == 0) base_us_ = monotonic_us() - (frame.empty() ? 0 : frame.front().t_us);
+  if (base_us_ == 0) base_us_ = monotonic_us() + lead_us_ - (frame.empty() ? 0 : frame.front().t_us);
   std::vector<input_event> buf;
   for (const RawEvent& e : frame) {
     input_event ev{};

@@ -51,6 +51,10 @@ class MockTouchscreen {
   // Event times are the recording's plus this: CLOCK_MONOTONIC at the first
   // write after plug() less the first event's time.
   std::int64_t base_us() const { return base_us_; }
+  // Stamps the events `us` ahead of the clock (before the first write): a
+  // reader slower than the recording still has each frame before its
+  // stamp comes round, as when a real panel's frames are read on time.
+  void lead(std::int64_t us) { lead_us_ = us; }
   EvdevState& state() { return *state_; }
 
   // Called while waiting for a reader: read the source under test (in this
@@ -75,6 +79,7 @@ class MockTouchscreen {
   int number_ = 0;
   std::unique_ptr<EvdevState> state_;
   std::int64_t base_us_ = 0;
+  std::int64_t lead_us_ = 0;
   int master_ = -1, slave_ = -1;
   void* handler_ = nullptr;  // UMockdevIoctlBase*
   std::mutex mutex_;
