@@ -40,11 +40,14 @@ bool round(Schedule& schedule, Sources& sources, Tables& tables, Display& displa
   display.watch(schedule, tables);
   control.watch(schedule);
   schedule.wait();
-  // Bring the tables to now before anything acts on them.
-  tables.advance_to(schedule.now());
+  // Touches first, at their own stamps: a frame the device sent before a
+  // timeout that woke us must reach the recogniser before that timeout
+  // fires (a second tap already queued is a double tap, as in a replay).
+  // Then the tables come to now, before anything else acts on them.
   const std::vector<std::int64_t> touched = sources.dispatch(schedule, tables);
   for (std::size_t i = 0; i < touched.size(); ++i)
     if (touched[i] >= 0) display.touched(i, touched[i]);
+  tables.advance_to(schedule.now());
   bool running = control.dispatch(schedule);
   running = display.pump(tables) && running;
   display.frame(tables);

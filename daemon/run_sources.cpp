@@ -77,8 +77,15 @@ bool Sources::accepts(std::size_t table, const TouchscreenId& id) {
   return t == static_cast<int>(table);
 }
 
-std::unique_ptr<TouchSource> Sources::open(const Feed& f) {
+std::string Sources::table_prefix(const Feed& f) const {
+  return feeds_.size() > 1 ? "table " + std::to_string(f.table) + ": " : "";
+}
+
+// libinput queues the devices it found at start without making its fd
+// readable: a new source's first read must not wait for a wake-up.
+std::unique_ptr<TouchSource> Sources::open(Feed& f) {
   std::unique_ptr<TouchSource> touch = open_touch(f.settings, log_);
+  f.unread = touch != nullptr;
   if (auto* seat = dynamic_cast<LibinputSource*>(touch.get()); seat && f.filtered) {
     const std::size_t table = f.table;
     seat->accept = [this, table](const TouchscreenId& id) { return accepts(table, id); };
@@ -93,14 +100,9 @@ void Sources::retry(Feed& f, std::int64_t now) {
   // device node is opened again.
   if (!f.touch || f.settings.backend == TouchBackend::libevdev) f.touch = open(f);
   const bool connected = f.touch && f.touch->connected();
-  const std::string table = feeds_.size() > 1 ? "table " + std::to_string(f.table) + ": " : "";
-  if (!connected && !f.said_waiting) {
-    log_ << "fandeck: " << table << "no touchscreen yet; waiting for one to be plugged in\n";
+  if (!connected && !f.said_waiting && !f.unread) {
+    log_ << "fandeck: " << table_prefix(f) << "no touchscreen yet; waiting for one to be plugged in\n";
     f.said_waiting = true;
-  }
-  if (connected && f.said_waiting) {
-    log_ << "fandeck: " << table << "touchscreen " << f.touch->describe() << '\n';
-    f.said_waiting = false;
   }
   f.next_retry_us = now + retry_device_us;
 }
@@ -110,11 +112,15 @@ void Sources::watch(Schedule& schedule) {
     retry(f, schedule.now());
     const bool connected = f.touch && f.touch->connected();
     if (metrics_ && connected != f.was_connected) connected ? metrics_->touchscreen_added() : metrics_->touchscreen_removed();
+    if (connected && !f.was_connected) {  // tests wait for this line before they touch
+      log_ << "fandeck: " << table_prefix(f) << "touchscreen " << f.touch->describe() << '\n';
+      f.said_waiting = false;
+    }
     f.was_connected = connected;
     // A seat's descriptor also reports hot-plug; an unplugged node's only errors.
     const bool listening = f.touch && (connected || f.settings.backend == TouchBackend::libinput);
     f.slot = listening ? schedule.watch(f.touch->fd()) : -1;
-    if (!connected) schedule.wake_by(f.next_retry_us);
+    if (!connected) schedule.wake_by(f.unread ? schedule.now() : f.next_retry_us);
   }
   if (!played_.empty()) schedule.wake_by(schedule.now());
 }
@@ -136,7 +142,8 @@ std::vector<std::int64_t> Sources::dispatch(const Schedule& schedule, Tables& ta
   std::vector<std::int64_t> oldest(tables.size(), -1);
   play(schedule.now(), tables, oldest);
   for (Feed& f : feeds_) {
-    if (!f.touch || !schedule.ready(f.slot)) continue;
+    if (!f.touch || (!schedule.ready(f.slot) && !f.unread)) continue;
+    f.unread = false;
     frames_.clear();
     f.touch->read(frames_);
     for (const TouchFrame& frame : frames_) tables.feed(f.table, frame);

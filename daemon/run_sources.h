@@ -57,6 +57,7 @@ class Sources {
     std::unique_ptr<TouchSource> touch;
     std::int64_t next_retry_us = 0;
     bool said_waiting = false, was_connected = false;
+    bool unread = false;  // opened and not read yet
     int slot = -1;
   };
   struct Played {  // a recording as a touchscreen
@@ -65,7 +66,8 @@ class Sources {
   };
   void add_feeds(const Config& config);
   void add_recording(const std::string& path);
-  std::unique_ptr<TouchSource> open(const Feed& feed);
+  std::unique_ptr<TouchSource> open(Feed& feed);
+  std::string table_prefix(const Feed& feed) const;
   bool accepts(std::size_t table, const TouchscreenId& id);
   void retry(Feed& feed, std::int64_t now_us);
   void play(std::int64_t now_us, Tables& tables, std::vector<std::int64_t>& oldest);
