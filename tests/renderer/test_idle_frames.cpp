@@ -43,11 +43,28 @@ std::string ask(const std::string& path, const std::string& line) {
   return reply;
 }
 
+// The daemon answers once its loop runs; on a loaded machine its start (a
+// GL context on llvmpipe) can outlast one read timeout, so ask again.
 nlohmann::json state(const std::string& sock) {
-  auto j = nlohmann::json::parse(ask(sock, "state"), nullptr, false);
+  nlohmann::json j;
+  for (int i = 0; i < 12 && !j.is_object(); ++i) {
+    j = nlohmann::json::parse(ask(sock, "state"), nullptr, false);
+    if (!j.is_object()) std::this_thread::sleep_for(100ms);
+  }
   REQUIRE(j.is_object());
   return j;
 }
+
+// The daemon goes when the test ends, whichever way: a failed REQUIRE must
+// not leave it running and holding ctest's output pipe.
+struct Child {
+  pid_t pid = -1;
+  ~Child() {
+    if (pid <= 0) return;
+    ::kill(pid, SIGKILL);
+    ::waitpid(pid, nullptr, 0);
+  }
+};
 
 }  // namespace
 
@@ -55,10 +72,12 @@ TEST_CASE("fandeck run presents no frame at rest, and frames again when a comman
   const std::string base = "/tmp/fandeck-idle-" + std::to_string(::getpid());
   const std::string sock = base + ".sock", config = base + ".toml", log = base + ".log";
   std::ofstream(config) << "[display]\nwidth = 640\nheight = 400\nfullscreen = false\n";
-  const pid_t pid = fork();
+  Child child;
+  const pid_t pid = child.pid = fork();
   if (pid == 0) {
     setenv("SDL_VIDEODRIVER", "offscreen", 1);
     freopen(log.c_str(), "w", stderr);
+    freopen("/dev/null", "w", stdout);
     execl(FANDECK_BIN, "fandeck", "run", "--window", "--config", config.c_str(), "--control", sock.c_str(), nullptr);
     _exit(127);
   }
@@ -91,6 +110,7 @@ TEST_CASE("fandeck run presents no frame at rest, and frames again when a comman
   kill(pid, SIGTERM);
   int st = 0;
   waitpid(pid, &st, 0);
+  child.pid = -1;
   CHECK(WIFEXITED(st));
   std::remove(config.c_str()), std::remove(log.c_str());
 }
