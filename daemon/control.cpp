@@ -302,34 +302,35 @@ int ControlServer::poll_once(int timeout_ms, std::int64_t now_ms, ControlHandler
 
 // ---- client --------------------------------------------------------------
 
-int ctl_command(const std::string& socket_path, const std::vector<std::string>& words,
-                std::ostream& out, std::ostream& err, int timeout_ms) {
-  if (words.empty()) {
-    err << "usage: fandeck ctl [--control PATH] COMMAND [ARG]\n";
-    return 2;
-  }
+namespace {
+
+// The words as one command line, or "" (with the reason on err) when a
+// word holds a line break.
+std::string command_line(const std::vector<std::string>& words, std::ostream& err) {
   std::string line;
   for (const auto& w : words) {
     if (w.find_first_of("\r\n") != std::string::npos) {
       err << "fandeck ctl: a command is one line\n";
-      return 2;
+      return {};
     }
     if (!line.empty()) line += ' ';
     line += w;
   }
-  line += '\n';
-  const bool subscribe = words[0] == "subscribe";
+  return line + '\n';
+}
 
+// A socket connected to the daemon with `line` sent, or -1 (reason on err).
+int send_command(const std::string& socket_path, const std::string& line, std::ostream& err, int timeout_ms) {
   sockaddr_un addr;
   if (!make_address(socket_path, addr)) {
     err << socket_path << ": socket path empty or longer than 107 bytes\n";
-    return 2;
+    return -1;
   }
   const int fd = socket(AF_UNIX, SOCK_STREAM | SOCK_CLOEXEC, 0);
   if (fd < 0 || connect(fd, reinterpret_cast<sockaddr*>(&addr), sizeof addr) != 0) {
     err << socket_path << ": cannot connect: " << std::strerror(errno) << '\n';
     if (fd >= 0) close(fd);
-    return 2;
+    return -1;
   }
   // Commands are tiny; a blocking send to a local socket cannot stall for long,
   // but bound it anyway in case the daemon is wedged.
@@ -338,9 +339,16 @@ int ctl_command(const std::string& socket_path, const std::vector<std::string>& 
   if (send(fd, line.data(), line.size(), MSG_NOSIGNAL) != static_cast<ssize_t>(line.size())) {
     err << socket_path << ": send failed: " << std::strerror(errno) << '\n';
     close(fd);
-    return 2;
+    return -1;
   }
+  return fd;
+}
 
+// Prints the replies on fd until the first one (or, subscribed, until the
+// daemon closes); returns 0 when the first said ok, 1 when not, 2 when none
+// came. Closes fd.
+int print_replies(int fd, bool subscribe, const std::string& socket_path, std::ostream& out, std::ostream& err,
+                  int timeout_ms) {
   int status = -1;  // from the first reply
   std::string buf;
   for (;;) {
@@ -383,6 +391,21 @@ int ctl_command(const std::string& socket_path, const std::vector<std::string>& 
     }
     buf.append(chunk, static_cast<std::size_t>(n));
   }
+}
+
+}  // namespace
+
+int ctl_command(const std::string& socket_path, const std::vector<std::string>& words,
+                std::ostream& out, std::ostream& err, int timeout_ms) {
+  if (words.empty()) {
+    err << "usage: fandeck ctl [--control PATH] COMMAND [ARG]\n";
+    return 2;
+  }
+  const std::string line = command_line(words, err);
+  if (line.empty()) return 2;
+  const int fd = send_command(socket_path, line, err, timeout_ms);
+  if (fd < 0) return 2;
+  return print_replies(fd, words[0] == "subscribe", socket_path, out, err, timeout_ms);
 }
 
 }  // namespace fandeck

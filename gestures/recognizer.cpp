@@ -1,10 +1,13 @@
 #include "gestures/recognizer.h"
+#include "gestures/recognizer_time.h"
 
 #include <algorithm>
 #include <cmath>
 #include <numbers>
 
 namespace fandeck {
+
+using recognizer_time::ms;
 
 namespace {
 
@@ -16,10 +19,6 @@ double wrap_angle(double a) {  // to (-pi, pi]
   a = std::remainder(a, 2 * std::numbers::pi);
   return a <= -std::numbers::pi ? a + 2 * std::numbers::pi : a;
 }
-
-// Config milliseconds to microseconds, bounded (0 to ~31 years) so that a
-// wild setting cannot overflow; check() reports such settings.
-std::int64_t ms(std::int64_t v) { return std::clamp<std::int64_t>(v, 0, 1'000'000'000'000) * 1000; }
 
 // Timestamps are kept within +-2^62 us (146 000 years) so that adding a
 // timeout can never overflow, whatever a bad trace says.
@@ -316,154 +315,6 @@ Gesture Recognizer::make_pair(GestureType type, Group& g, std::int64_t t, bool b
   out.rotation_rad = g.rotation;
   out.scale = distance / g.distance0;
   return out;
-}
-
-void Recognizer::flush_first_tap(Group& g, std::int64_t t, std::vector<Gesture>& out) {
-  if (g.first_tap && g.first_tap->report) out.push_back(make_tap(*g.first_tap, t));
-  g.first_tap.reset();
-}
-
-// The group state machine: every (state, event) pair is handled here and
-// nowhere else. STATE_MACHINE.md is the same table in prose.
-void Recognizer::transition(Group& g, GroupEvent event, std::int64_t t, std::vector<Gesture>& out) {
-  const Bindings& b = g.bindings;
-  auto to = [&g](GroupState next) { g.state = next; };
-  auto cancel = [&] {
-    Gesture c = make_lead(GestureType::cancel, g, t, {});
-    c.contacts = g.members;
-    out.push_back(std::move(c));
-    to(GroupState::done);
-  };
-
-  switch (g.state) {
-    case GroupState::idle:
-      if (event == GroupEvent::down) to(g.first_tap ? GroupState::second_touch : GroupState::touch);
-      return;
-
-    case GroupState::touch:
-    case GroupState::second_touch:
-      switch (event) {
-        case GroupEvent::join:
-          flush_first_tap(g, t, out);
-          if (b.hold2 && g.members.size() == 2) {
-            g.t_second = t;
-            to(GroupState::two_down);
-          } else {
-            to(GroupState::touch);  // a passenger: the lead decides
-          }
-          return;
-        case GroupEvent::slop:
-          flush_first_tap(g, t, out);
-          if (b.drag) out.push_back(make_lead(GestureType::drag_begin, g, t, tracks_.at(g.members[0]).velocity.current(t)));
-          to(GroupState::drag);
-          return;
-        case GroupEvent::long_press_timeout:
-          flush_first_tap(g, t, out);
-          out.push_back(make_lead(GestureType::long_press, g, t, {}));
-          to(GroupState::long_pressed);
-          return;
-        case GroupEvent::lift: {
-          const bool tap_like = t - g.t_start <= ms(config_.tap_max_ms);
-          if (g.first_tap && tap_like) {
-            Gesture d = make_tap(*g.first_tap, t);
-            d.type = GestureType::double_tap;
-            d.contacts.push_back(g.members[0]);
-            out.push_back(std::move(d));
-            g.first_tap.reset();
-          } else if (tap_like && (b.tap || b.double_tap)) {
-            const Track& tr = tracks_.at(g.members[0]);
-            const PendingTap tap{g.part, g.members[0], g.t_start, t, tr.down, b.tap};
-            if (b.double_tap)
-              pending_taps_.push_back(tap);  // TapWindow: waiting
-            else
-              out.push_back(make_tap(tap, t));
-          } else {
-            flush_first_tap(g, t, out);
-          }
-          to(GroupState::done);
-          return;
-        }
-        case GroupEvent::cancel:
-          flush_first_tap(g, t, out);  // the first tap was real and complete
-          cancel();
-          return;
-        case GroupEvent::down:
-        case GroupEvent::frame:
-        case GroupEvent::hold2_timeout:
-          return;
-      }
-      return;
-
-    case GroupState::drag:
-      switch (event) {
-        case GroupEvent::frame:
-          if (b.drag) out.push_back(make_lead(GestureType::drag_move, g, t, tracks_.at(g.members[0]).velocity.current(t)));
-          return;
-        case GroupEvent::lift: {
-          // Sequence at a release: drag_end (with the release velocity,
-          // zero if the finger had stopped), then flick if fast enough.
-          const Velocity v = release_velocity(g.members[0], t);
-          if (b.drag) out.push_back(make_lead(GestureType::drag_end, g, t, v));
-          if (b.flick && std::hypot(v.x_mm_s, v.y_mm_s) >= config_.min_flick_mm_s)
-            out.push_back(make_lead(GestureType::flick, g, t, v));
-          to(GroupState::done);
-          return;
-        }
-        case GroupEvent::cancel:
-          cancel();
-          return;
-        default:
-          return;  // a drag is never reclassified: joins are passengers
-      }
-
-    case GroupState::long_pressed:
-      if (event == GroupEvent::lift) to(GroupState::done);
-      if (event == GroupEvent::cancel) cancel();
-      return;
-
-    case GroupState::two_down:
-      switch (event) {
-        case GroupEvent::hold2_timeout:
-          out.push_back(make_pair(GestureType::hold2_begin, g, t, true));
-          to(GroupState::hold2);
-          return;
-        case GroupEvent::slop:
-          out.push_back(make_pair(GestureType::hold2_begin, g, t, true));
-          to(GroupState::hold2);
-          return;
-        case GroupEvent::lift:
-          to(GroupState::done);  // two fingers briefly down: nothing
-          return;
-        case GroupEvent::cancel:
-          cancel();
-          return;
-        default:
-          return;
-      }
-
-    case GroupState::hold2:
-      switch (event) {
-        case GroupEvent::frame:
-          out.push_back(make_pair(GestureType::hold2_move, g, t, false));
-          return;
-        case GroupEvent::lift:
-          out.push_back(make_pair(GestureType::hold2_end, g, t, false));
-          to(GroupState::done);
-          return;
-        case GroupEvent::cancel: {
-          Gesture c = make_pair(GestureType::cancel, g, t, false);
-          c.contacts = g.members;
-          out.push_back(std::move(c));
-          to(GroupState::done);
-          return;
-        }
-        default:
-          return;
-      }
-
-    case GroupState::done:
-      return;
-  }
 }
 
 std::optional<std::int64_t> Recognizer::next_deadline() const {

@@ -123,6 +123,12 @@ class Recognizer {
   };
 
   void transition(Group& g, GroupEvent event, std::int64_t t, std::vector<Gesture>& out);
+  void on_touch(Group& g, GroupEvent event, std::int64_t t, std::vector<Gesture>& out);
+  void on_touch_lift(Group& g, std::int64_t t, std::vector<Gesture>& out);
+  void on_drag(Group& g, GroupEvent event, std::int64_t t, std::vector<Gesture>& out);
+  void on_two_down(Group& g, GroupEvent event, std::int64_t t, std::vector<Gesture>& out);
+  void on_hold2(Group& g, GroupEvent event, std::int64_t t, std::vector<Gesture>& out);
+  void cancel_group(Group& g, std::int64_t t, std::vector<Gesture>& out);
   void expire(std::int64_t t, std::vector<Gesture>& out);
   void land(std::int32_t id, const Contact& c, std::int64_t t, std::vector<Gesture>& out);
   void lift(std::int32_t id, bool cancelled, std::int64_t t, std::vector<Gesture>& out);

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace fandeck {
 
@@ -51,9 +52,8 @@ Velocity VelocityTracker::at_release(std::int64_t t_up_us) const {
   return fit(gap_us(config_.stop_gap_ms, config_.stop_gap_frames));
 }
 
-Velocity VelocityTracker::fit(double max_gap_us) const {
-  if (count_ < std::max(2, config_.min_samples)) return {};
-  const double interval = interval_us();
+// The newest samples within the horizon, with no gap over max_gap_us.
+int VelocityTracker::fit_window(double max_gap_us, double interval) const {
   const double horizon_us = std::min(std::max(config_.horizon_ms * 1000.0, config_.horizon_frames * interval),
                                      config_.max_horizon_ms * 1000.0);
   const Sample& last = newest(0);
@@ -64,8 +64,11 @@ Velocity VelocityTracker::fit(double max_gap_us) const {
     if (static_cast<double>(newest(n - 1).t_us - s.t_us) > max_gap_us) break;
     ++n;
   }
-  if (n < std::max(2, config_.min_samples)) return {};
+  return n;
+}
 
+bool VelocityTracker::resting(int n, double interval) const {
+  const Sample& last = newest(0);
   // At rest: the samples of the last rest window (at least two) all within
   // rest_radius of their centre.
   const double rest_us = std::max(config_.rest_window_ms * 1000.0, config_.rest_window_frames * interval);
@@ -84,8 +87,12 @@ Velocity VelocityTracker::fit(double max_gap_us) const {
     const double dx = newest(i).x - cx, dy = newest(i).y - cy;
     at_rest = dx * dx + dy * dy <= r2;
   }
-  if (at_rest) return {};
+  return at_rest;
+}
 
+std::array<double, 4> VelocityTracker::slopes(int n) const {
+  constexpr double nan = std::numeric_limits<double>::quiet_NaN();
+  const Sample& last = newest(0);
   // Unweighted least squares on t = age in seconds (<= 0), newest at t = 0,
   // so the slope at the newest sample is the linear coefficient. Positions
   // are taken relative to the newest sample to keep the sums small.
@@ -108,7 +115,7 @@ Velocity VelocityTracker::fit(double max_gap_us) const {
     }
   }
   const double det1 = s0 * s2 - s1 * s1;
-  if (!(std::fabs(det1) > 1e-300)) return {};
+  if (!(std::fabs(det1) > 1e-300)) return {nan, nan, nan, nan};  // no fit: fit() reports none
   std::array<double, 4> slope{}, offset{};
   for (std::size_t k = 0; k < 4; ++k) {
     offset[k] = (s2 * b0[k] - s1 * b1[k]) / det1;
@@ -152,6 +159,16 @@ Velocity VelocityTracker::fit(double max_gap_us) const {
       if (config_.fit == Fit::quadratic || f > config_.quadratic_f_min) slope = quad;
     }
   }
+  return slope;
+}
+
+Velocity VelocityTracker::fit(double max_gap_us) const {
+  if (count_ < std::max(2, config_.min_samples)) return {};
+  const double interval = interval_us();
+  const int n = fit_window(max_gap_us, interval);
+  if (n < std::max(2, config_.min_samples)) return {};
+  if (resting(n, interval)) return {};
+  const std::array<double, 4> slope = slopes(n);
   for (double v : slope)
     if (!std::isfinite(v)) return {};
   return {slope[0], slope[1], slope[2], slope[3], n};

@@ -56,6 +56,11 @@ class VelocityTracker {
   }
   double gap_us(double ms, double frames) const;
   Velocity fit(double max_gap_us) const;
+  // The fit's pieces: how many newest samples it uses, whether the newest
+  // of them rest in place, and the per-series slopes (x, y, nx, ny).
+  int fit_window(double max_gap_us, double interval) const;
+  bool resting(int n, double interval) const;
+  std::array<double, 4> slopes(int n) const;
 
   VelocityConfig config_;
   std::array<Sample, capacity> ring_{};

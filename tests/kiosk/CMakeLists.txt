@@ -3,7 +3,7 @@
 # scripts. A script exits 77 when its tool is missing; CTest shows that as
 # "Skipped" (SKIP_RETURN_CODE), never as a pass.
 fandeck_add_test(test_kiosk
-  SOURCES config_test.cpp config_tables_test.cpp control_test.cpp notify_test.cpp udev_rule_test.cpp metrics_test.cpp
+  SOURCES config_test.cpp config_tables_test.cpp control_test.cpp control_parse_test.cpp notify_test.cpp udev_rule_test.cpp metrics_test.cpp
   LIBS fandeck_daemon)
 target_compile_definitions(test_kiosk PRIVATE FANDECK_TEST_VERSION="${PROJECT_VERSION}")
 
