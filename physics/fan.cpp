@@ -413,6 +413,10 @@ void Fan::resize(float width, float height, std::int64_t t_us) {
 void Fan::tap(Part part, std::int64_t t_us) {  // toggle a drift goal: open state or bloom
   advance_to(t_us);
   if (particles(part)[0] < 0) return;
+  // Opening or closing moves every blade off the slot a re-orient's springs
+  // hold it at; left on, they fight the ordering and, with the cover's
+  // anchor off, drive the whole fan away. The re-orient ends here.
+  if (part.kind == Part::Kind::cover) reorient(-1, t_us);
   const ConstraintId id = part.kind == Part::Kind::cover ? open_goal_ : blades_[part.blade].bloom_goal;
   ScalarGoal& g = world_.get<ScalarGoal>(id);
   g.goal = g.goal > 0.5f ? 0.0f : 1.0f;
