@@ -24,6 +24,7 @@ namespace fandeck {
 struct TextMask {
   int w = 0, h = 0;                 // the text's size in pixels
   int ascent = 0;                   // baseline, from the top
+  int advance = 0;                  // the width SDL_ttf measures for layout (TTF_SizeUTF8)
   // (w + 2) x (h + 2) coverage: the text with a transparent one-texel border,
   // so bilinear sampling needs no bounds checks.
   std::vector<std::uint8_t> alpha;
@@ -46,14 +47,20 @@ class TextCache {
   // (no limit when max_width <= 0). nullptr when there is nothing to draw.
   // Valid until the next call.
   const TextMask* get(const std::string& text, int px, bool bold, int max_width);
+  std::size_t mask_count() const { return masks_.size(); }  // masks held (bounded: a day's soak keeps it flat)
 
  private:
   TTF_Font* font(int px, bool bold);
+  // The mask of `shown` in a face ("20r:"), rasterised on first use.
+  const TextMask* render(const std::string& face, const std::string& shown, int px, bool bold);
+  // `text` cut to fit max_width with an ellipsis; empty if nothing fits.
+  std::string shorten(const std::string& text, int px, bool bold, int max_width);
 
   FontFiles files_;
   bool ttf_ready_ = false;
   std::map<std::pair<int, bool>, TTF_Font*> fonts_;
-  std::unordered_map<std::string, TextMask> masks_;
+  std::unordered_map<std::string, TextMask> masks_;          // face + text as shown -> mask
+  std::unordered_map<std::string, std::string> shortened_;  // face + room + text -> text as shown
 };
 
 // Composite mask m in colour c: its top-left corner at `origin`, its baseline
