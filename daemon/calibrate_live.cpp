@@ -2,7 +2,6 @@
 #include <SDL.h>
 #include <poll.h>
 
-#include <filesystem>
 #include <ostream>
 
 #include "daemon/calibrate.h"
@@ -47,17 +46,9 @@ bool keep_going() {
 }  // namespace
 
 int calibrate_live(const CalibrateOptions& o, std::ostream& out, std::ostream& err) {
-  std::string path = o.config_path;
-  if (path.empty() && std::filesystem::exists(default_config_path())) path = default_config_path();
-  Config cfg = default_config();
-  if (!path.empty()) {
-    ConfigLoad load = load_config(path);
-    if (!load) {
-      err << load.error << '\n';
-      return exit_bad_input;
-    }
-    cfg = *load.config;
-  }
+  const std::optional<Config> loaded = load_config_or_default(o.config_path, err);
+  if (!loaded) return exit_bad_input;
+  const Config& cfg = *loaded;
   auto touch = open_touch(cfg.touch, err);
   if (!touch || !touch->connected()) {
     err << "fandeck calibrate: no touchscreen (stop fandeck first: systemctl stop fandeck)\n";

@@ -3,7 +3,6 @@
 
 #include <iostream>
 
-#include <filesystem>
 
 #include "daemon/cli_input.h"
 #include "daemon/commands.h"
@@ -81,18 +80,10 @@ int convert(const InputArgs& a, const std::string& out_path, bool slots) {
 }
 
 // `fandeck devices`: each touchscreen with the table it maps to.
-int devices_command(std::string path, std::ostream& out, std::ostream& err) {
-  if (path.empty() && std::filesystem::exists(default_config_path())) path = default_config_path();
-  Config config = default_config();
-  if (!path.empty()) {
-    ConfigLoad load = load_config(path);
-    if (!load) {
-      err << load.error << '\n';
-      return exit_bad_input;
-    }
-    config = *load.config;
-  }
-  const TouchscreenRoute route(config);
+int devices_command(const std::string& path, std::ostream& out, std::ostream& err) {
+  const std::optional<Config> config = load_config_or_default(path, err);
+  if (!config) return exit_bad_input;
+  const TouchscreenRoute route(*config);
   return list_touch_devices(out, err, [&route](const TouchscreenId& id) { return route.table_for(id); });
 }
 

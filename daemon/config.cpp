@@ -4,6 +4,7 @@
 #include <cerrno>
 #include <cmath>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <iterator>
 #include <ostream>
@@ -299,6 +300,19 @@ ConfigLoad load_config(const std::string& path) {
   text.resize(static_cast<std::size_t>(in.gcount()));
   if (text.size() > limit) return ConfigLoad{std::nullopt, path + ": larger than 1 MiB"};
   return parse_config(text, path);
+}
+
+std::string config_path_or_default(const std::string& path) {
+  if (path.empty() && std::filesystem::exists(default_config_path())) return default_config_path();
+  return path;
+}
+
+std::optional<Config> load_config_or_default(const std::string& path, std::ostream& err) {
+  const std::string file = config_path_or_default(path);
+  if (file.empty()) return default_config();
+  ConfigLoad load = load_config(file);
+  if (!load) err << load.error << '\n';
+  return std::move(load.config);
 }
 
 LiveConfig::LiveConfig(std::string path, Config initial)

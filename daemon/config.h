@@ -167,6 +167,13 @@ struct ConfigLoad {
 ConfigLoad load_config(const std::string& path);
 ConfigLoad parse_config(std::string_view text, const std::string& source_name);
 
+// `path`, else the installed file (default_config_path()) if it exists, else
+// "" (the built-in defaults): which file a command reads when none is named.
+std::string config_path_or_default(const std::string& path);
+// The configuration a command runs with: that file, or the built-in defaults
+// when there is none. A file that does not load: its error on `err`, nullopt.
+std::optional<Config> load_config_or_default(const std::string& path, std::ostream& err);
+
 // The running configuration. reload() re-reads the file and swaps it in only
 // if it is valid; otherwise the old configuration stays and the error says why.
 class LiveConfig {

@@ -1,6 +1,5 @@
 #include "daemon/run.h"
 
-#include <filesystem>
 #include <ostream>
 
 #include "daemon/commands.h"
@@ -17,8 +16,7 @@ namespace {
 
 Config initial_config(const RunOptions& o, std::ostream& log, std::string& path, bool& ok) {
   ok = true;
-  path = o.config_path;
-  if (path.empty() && std::filesystem::exists(default_config_path())) path = default_config_path();
+  path = config_path_or_default(o.config_path);
   if (path.empty()) {
     log << "fandeck: no configuration file; using the built-in defaults\n";
     return default_config();

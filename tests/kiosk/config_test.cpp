@@ -163,3 +163,30 @@ TEST_CASE("the default config path follows the install prefix") {
   CHECK(path.size() > std::string("/fandeck/fandeck.toml").size());
   CHECK(path.substr(path.size() - 21) == "/fandeck/fandeck.toml");
 }
+
+TEST_CASE("a command reads the file it names, else the installed one, else the built-in defaults") {
+  TempDir dir;
+  const fs::path good = dir.path / "good.toml", bad = dir.path / "bad.toml";
+  write_file(good, "[catalogue]\ntitle = \"Inks\"\n");
+  write_file(bad, "[fan]\nno_such_key = 1\n");
+  std::ostringstream err;
+  const std::optional<Config> named = load_config_or_default(good.string(), err);
+  REQUIRE(named);
+  CHECK(named->catalogue.title == "Inks");
+  CHECK(err.str().empty());
+
+  CHECK_FALSE(load_config_or_default(bad.string(), err));
+  CHECK(err.str().rfind(bad.string() + ":2:", 0) == 0);
+
+  CHECK(config_path_or_default(good.string()) == good.string());
+  if (fs::exists(default_config_path())) {
+    CHECK(config_path_or_default("") == default_config_path());
+  } else {  // nothing installed here: the defaults, no error
+    std::ostringstream quiet;
+    const std::optional<Config> none = load_config_or_default("", quiet);
+    REQUIRE(none);
+    CHECK(*none == default_config());
+    CHECK(quiet.str().empty());
+    CHECK(config_path_or_default("").empty());
+  }
+}
