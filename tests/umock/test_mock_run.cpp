@@ -36,6 +36,14 @@ constexpr int W = 640, H = 400;  // run_daemon.h's [display]
 const char* const run_traces[] = {"evemu-devices_atmel-maxtouch_1finger-fast-taps.evemu",
                                   "evemu-devices_atmel-maxtouch_1finger-drag-up-down.evemu"};
 
+// One line from `fd` (its receive timeout bounds the wait).
+std::string first_line(int fd) {
+  std::string line;
+  char c;
+  while (::read(fd, &c, 1) == 1 && c != '\n') line += c;
+  return line;
+}
+
 // The control socket's gesture stream, read as it comes.
 struct Subscription {
   int fd = -1;
@@ -44,6 +52,9 @@ struct Subscription {
   explicit Subscription(const std::string& sock) : fd(test::connect_to(sock)) {
     REQUIRE(fd >= 0);
     REQUIRE(::write(fd, "subscribe\n", 10) == 10);
+    // Not subscribed until the daemon says so: a gesture published before
+    // it read the line goes to nobody (the trace's first taps did).
+    REQUIRE(first_line(fd).find("\"subscribed\":true") != std::string::npos);
   }
   ~Subscription() { ::close(fd); }
   void drain(int ms = 0) {
@@ -179,18 +190,18 @@ void run_matches_replay(const std::string& name, const std::string& backend, int
 
 }  // namespace
 
-// Hidden ([.]): open. Here `fandeck run` takes only the first touch of a
-// mocked libevdev device (fandeck_touches_total 1 of the trace's five
-// taps, with or without the stamps' lead) although the mock reports every
-// frame read, while `fandeck frames --device` on the same mock gets them
-// all; run them with `test-umock "[run-live]"` once that is found.
-TEST_CASE("fandeck run on a mocked touchscreen through libevdev gives replay's gestures and final fan state", "[.][run-live]") {
+// These were hidden while `fandeck run` seemed to take only the first
+// touches of a mocked device: the daemon had every touch and gesture, but
+// the test subscribed without waiting for the daemon's answer, and the
+// gestures published before the daemon read the `subscribe` line (the
+// stamps' lead has the first taps recognised at once) went to nobody.
+TEST_CASE("fandeck run on a mocked touchscreen through libevdev gives replay's gestures and final fan state", "[run-live]") {
   SKIP_UNLESS(unavailable());
   int number = 40;
   for (const char* name : run_traces) run_matches_replay(name, "libevdev", number++);
 }
 
-TEST_CASE("fandeck run on a mocked touchscreen through libinput gives replay's gestures and final fan state", "[.][run-live]") {
+TEST_CASE("fandeck run on a mocked touchscreen through libinput gives replay's gestures and final fan state", "[run-live]") {
   SKIP_UNLESS(unavailable());
   SKIP_UNLESS(no_udev_database());  // the seat must see a device present at its start
   int number = 44;
