@@ -128,7 +128,7 @@ void Soak::drag(Part part, float along, glm::vec2 by, int ms, bool flick) {
   const int id = next_id_++;
   fingers_[id] = p;
   during(40);
-  during(ms, [&](double u) { fingers_[id] = p + static_cast<float>(u) * by; });
+  during(ms, [&](double u) { fingers_[id] = clamp_to_screen(p + static_cast<float>(u) * by); });
   if (!flick) during(pick(50, 300));
   fingers_.erase(id);
   during(20);
@@ -144,8 +144,8 @@ void Soak::lock_and_move() {
   const auto turn = static_cast<float>(uniform(-0.5, 0.5));
   during(pick(400, 1500), [&](double u) {
     const auto k = static_cast<float>(u);
-    fingers_[ia] = c + k * shift + rotate(a - c, k * turn);
-    fingers_[ib] = c + k * shift + rotate(b - c, k * turn);
+    fingers_[ia] = clamp_to_screen(c + k * shift + rotate(a - c, k * turn));
+    fingers_[ib] = clamp_to_screen(c + k * shift + rotate(b - c, k * turn));
   });
   fingers_.clear();
   during(20);
@@ -162,7 +162,7 @@ void Soak::tear_off_and_flick_back() {
   const glm::vec2 out = glm::length(b.tip - b.pivot) > 1 ? glm::normalize(b.tip - b.pivot) * 300.0f : glm::vec2{0, -300};
   const int id = next_id_++;
   fingers_[id] = p;
-  during(500, [&](double u) { fingers_[id] = p + static_cast<float>(u) * out; });
+  during(500, [&](double u) { fingers_[id] = clamp_to_screen(p + static_cast<float>(u) * out); });
   fingers_.erase(id);
   during(150);
   fingers_.erase(hold);
@@ -172,11 +172,12 @@ void Soak::tear_off_and_flick_back() {
   s = table_.snapshot();
   const BladeSnapshot& t = s.blades[static_cast<std::size_t>(i)];
   const glm::vec2 grab = 0.5f * (t.pivot + t.tip), to = s.cover.pivot - grab;
+  if (!on_screen(grab)) return;  // it lies off the glass, out of reach
   const glm::vec2 dir = glm::length(to) > 1 ? glm::normalize(to) : glm::vec2{1, 0};
   const int fl = next_id_++;
   fingers_[fl] = grab;
   during(40);
-  during(110, [&](double u) { fingers_[fl] = grab + static_cast<float>(u) * 150.0f * dir; });
+  during(110, [&](double u) { fingers_[fl] = clamp_to_screen(grab + static_cast<float>(u) * 150.0f * dir); });
   fingers_.erase(fl);
   during(20);
 }
@@ -190,7 +191,16 @@ void Soak::crowd() {
                          {static_cast<float>(uniform(-600, 600)), static_cast<float>(uniform(-600, 600))}};
   const int ms = pick(200, 3000);
   during(ms, [&](double u) {
-    for (auto& [id, path] : paths) fingers_[id] = path.first + static_cast<float>(u * ms / 1000.0) * path.second;
+    for (auto it = paths.begin(); it != paths.end();) {  // a finger that slides off the glass is lifted
+      const glm::vec2 p = it->second.first + static_cast<float>(u * ms / 1000.0) * it->second.second;
+      if (on_screen(p)) {
+        fingers_[it->first] = p;
+        ++it;
+      } else {
+        fingers_.erase(it->first);
+        it = paths.erase(it);
+      }
+    }
   });
   fingers_.clear();
   during(20);
@@ -262,14 +272,23 @@ void Soak::settle(std::int64_t gap_us) {
 }
 
 glm::vec2 Soak::on(Part part, float along) {
-  // A point the fan's own hit test puts on the part, as a visitor aims.
+  // A point the fan's own hit test puts on the part, as a visitor aims, and
+  // on the screen: nobody touches a blade where it hangs off the glass.
   const FanSnapshot s = table_.snapshot();
   const BladeSnapshot& b = part.kind == Part::Kind::cover ? s.cover : s.blades[static_cast<std::size_t>(part.blade)];
-  for (float f : {along, along - 0.1f, along + 0.05f, along - 0.2f, along - 0.3f, 0.5f, 0.95f}) {
+  for (float f : {along, along - 0.1f, along + 0.05f, along - 0.2f, along - 0.3f, 0.5f, 0.95f, 0.3f, 0.15f}) {
     const glm::vec2 p = b.pivot + f * (b.tip - b.pivot);
-    if (table_.fan().hit_test(p) == part) return p;
+    if (on_screen(p) && table_.fan().hit_test(p) == part) return p;
   }
-  return b.pivot + along * (b.tip - b.pivot);
+  return clamp_to_screen(b.pivot + along * (b.tip - b.pivot));  // it misses, as a visitor would
+}
+
+bool Soak::on_screen(glm::vec2 p) const {
+  return p.x >= 0 && p.y >= 0 && p.x < static_cast<float>(options_.width) && p.y < static_cast<float>(options_.height);
+}
+
+glm::vec2 Soak::clamp_to_screen(glm::vec2 p) const {
+  return {std::clamp(p.x, 0.0f, options_.width - 1.0f), std::clamp(p.y, 0.0f, options_.height - 1.0f)};
 }
 
 Part Soak::random_part() {

@@ -57,6 +57,8 @@ class Soak {
   void frame();  // one panel frame: the fingers as a TouchFrame
   void settle(std::int64_t gap_us);  // no touch: the loop's ticks until at rest, then the gap skipped
   glm::vec2 on(Part part, float along);
+  bool on_screen(glm::vec2 p) const;
+  glm::vec2 clamp_to_screen(glm::vec2 p) const;
   Part random_part();
   double uniform(double lo, double hi) { return std::uniform_real_distribution<double>(lo, hi)(rng_); }
   int pick(int lo, int hi) { return std::uniform_int_distribution<int>(lo, hi)(rng_); }
