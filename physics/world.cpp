@@ -29,7 +29,6 @@ void misuse(const char* what, const char* detail) {
 World::World(WorldConfig config) {
   stiff_.push_back(Stiffness::rigid());
   coeffs_.push_back({});
-  for_each_kind([&](auto&) { dormant_.emplace_back(); });
   configure(config);
 }
 
@@ -100,6 +99,7 @@ void World::set_inverse_mass(int i, float w) {
   if (w_[k] == 0) ++awake_free_;
   if (w == 0) --awake_free_;
   w_[k] = wk_[k] = w;
+  active_dirty_ = true;  // a pin counts for no record's dormancy
 }
 
 glm::vec2 World::velocity(int i) const {
@@ -244,6 +244,7 @@ void World::enable(ConstraintId id, bool on) {
     auto& c = v[static_cast<std::size_t>(id.index)];
     if (c.head.enabled == on) return;
     c.head.enabled = on;
+    active_dirty_ = true;
     wake_links(c);
   });
 }
@@ -281,6 +282,7 @@ void World::fly(ConstraintId id, glm::vec2 goal, double duration_s) {
   t.k0 = substeps_done();
   t.k1 = t.k0 + static_cast<std::int64_t>(std::min(n, 1e15));
   t.head.enabled = true;
+  active_dirty_ = true;
   wake_links(t);
 }
 

@@ -158,7 +158,9 @@ class World {
   std::int64_t repairs() const { return repairs_; }
 
  private:
-  struct Run { ConstraintKind kind; std::int32_t begin, end; };
+  // A run: records [begin, end) of one kind, consecutive in creation order;
+  // active_[act, act_end) lists those the next sweeps solve (see build_active).
+  struct Run { ConstraintKind kind; std::int32_t begin, end, act = 0, act_end = 0; };
   struct Morph { ConstraintId id; float from, to; std::int64_t k0, k1; };
   struct Waker;
   struct Dormancy;
@@ -190,6 +192,7 @@ class World {
   void integrate(float h);
   void sanitize(float h);
   void solve(std::int64_t n, bool first, bool odd);
+  void build_active();
   template <class C>
   void solve_run(std::vector<C>& v, const Run& r, bool first, bool reverse, const Solve& s);
 
@@ -204,6 +207,12 @@ class World {
   std::vector<StiffnessCoeffs> coeffs_;
   Kinds::Stores stores_;
   std::vector<Run> runs_;
+  // The records a substep solves: enabled, condition true, not dormant, in
+  // creation order per run. Rebuilt only when one of those can have changed
+  // (an add, edit, enable, flight, condition change, sleep or wake), so the
+  // sweeps run over plain index lists instead of testing every record.
+  std::vector<std::int32_t> active_;
+  bool active_dirty_ = true;
   std::vector<Morph> morphs_;
   struct Edit { ConstraintId id; std::uint64_t links; };
   std::vector<Edit> edits_;  // edited since the last step: re-derive, wake
@@ -211,12 +220,11 @@ class World {
   // Sleeping, per node (particles, then scalars): substeps in a row at rest,
   // asleep, moving this substep. A sleeping node is immovable to constraints
   // (wk_ = 0) until a moving neighbour or a write wakes it; a record whose
-  // nodes all sleep is dormant (a bit) and skipped unread.
+  // nodes all sleep is dormant: left out of active_.
   std::vector<std::uint16_t> calm_;
   std::vector<std::uint8_t> asleep_, moving_;
   std::vector<float> wk_, swk_;            // inverse masses the kernels see
   std::vector<std::uint32_t> adj_start_, adj_;  // node -> (kind << 24 | index)
-  std::vector<std::vector<std::uint64_t>> dormant_;  // per kind, a bit per record
   std::uint16_t calm_needed_ = 30;
   int sleepers_ = 0, awake_free_ = 0;      // nodes asleep; free nodes awake
   bool adj_dirty_ = true;
@@ -290,7 +298,7 @@ ConstraintId World::add(C c, Stiffness s, int condition) {
   c.head.condition = static_cast<std::int16_t>(condition);
   prepare_record(c);
   wake_links(c);
-  adj_dirty_ = true;
+  adj_dirty_ = active_dirty_ = true;
   auto& v = store<C>();
   const auto index = static_cast<std::int32_t>(v.size());
   v.push_back(c);

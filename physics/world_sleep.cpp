@@ -26,18 +26,7 @@ void World::rouse(int node) {
   const int P = particle_count();
   if (node < P) wk_[n] = w_[n];
   else swk_[n - P] = sw_[n - P];
-  if (adj_dirty_) return;  // the rebuild clears every dormant bit anyway
-  for (std::uint32_t k = adj_start_[n]; k < adj_start_[n + 1]; ++k) {
-    const std::uint32_t kind = adj_[k] >> 24, index = adj_[k] & 0xffffffu;
-    std::uint64_t& word = dormant_[kind][index >> 6];
-    const std::uint64_t bit = std::uint64_t(1) << (index & 63);
-    if (!(word & bit)) continue;
-    word &= ~bit;
-    for_kind(static_cast<ConstraintKind>(kind), [&](auto& v) {
-      ConstraintHead& h = v[index].head;
-      h.lambda = h.lambda_y = 0;  // it missed this substep's start
-    });
-  }
+  active_dirty_ = true;  // its dormant records are solved again (multipliers from 0)
 }
 
 void World::wake_all() {
@@ -45,7 +34,7 @@ void World::wake_all() {
     calm_[n] = 0;
     if (asleep_[n]) rouse(static_cast<int>(n));
   }
-  for (auto& d : dormant_) std::fill(d.begin(), d.end(), 0);
+  active_dirty_ = true;
 }
 
 // A pinned particle does not sleep, so moving one by hand must wake whatever
@@ -60,6 +49,7 @@ void World::fall_asleep(int node) {
   moving_[n] = 0;
   ++sleepers_;
   --awake_free_;
+  active_dirty_ = true;
   const int P = particle_count();
   if (node < P) {
     wk_[n] = 0;
@@ -103,8 +93,6 @@ void World::rebuild_adjacency() {
   adj_.assign(adj_start_[nodes], 0);
   fill.assign(adj_start_.begin(), adj_start_.end() - 1);
   each({P, 0, &adj_start_, &fill, &adj_});
-  std::size_t kind = 0;
-  for_each_kind([&](auto& v) { dormant_[kind++].assign((v.size() + 63) / 64, 0); });
   adj_dirty_ = false;
 }
 

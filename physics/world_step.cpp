@@ -8,36 +8,6 @@
 
 namespace fandeck {
 
-namespace {
-
-// Visits records b..e (backward if `reverse`), skipping dormant ones by their
-// bit, 64 at a time when a whole word rests.
-template <class F>
-inline void sweep_awake(std::int32_t b, std::int32_t e, bool reverse, const std::uint64_t* bits, F&& f) {
-  if (!reverse) {
-    for (std::int32_t i = b; i < e;) {
-      const std::uint64_t word = bits[i >> 6];
-      if ((i & 63) == 0 && word == ~std::uint64_t(0) && i + 64 <= e) {
-        i += 64;
-        continue;
-      }
-      if (!((word >> (i & 63)) & 1)) f(i);
-      ++i;
-    }
-  } else {
-    for (std::int32_t i = e - 1; i >= b;) {
-      const std::uint64_t word = bits[i >> 6];
-      if ((i & 63) == 63 && word == ~std::uint64_t(0) && i - 63 >= b) {
-        i -= 64;
-        continue;
-      }
-      if (!((word >> (i & 63)) & 1)) f(i);
-      --i;
-    }
-  }
-}
-
-}  // namespace
 
 // Dormant: no free node of the record is awake, and at least one sleeps.
 struct World::Dormancy {
@@ -58,34 +28,49 @@ void World::solve_run(std::vector<C>& v, const Run& r, bool first, bool reverse,
   if constexpr (once_per_substep<C>()) {
     if (!first) return;
   }
-  const std::uint8_t* const cv = cond_val_.data();
+  C* const rec = v.data();
+  const std::int32_t* const a = active_.data();
   auto one = [&](std::int32_t i) {
-    C& c = v[static_cast<std::size_t>(i)];
-    if (first) c.head.lambda = c.head.lambda_y = 0;
-    if (!c.head.enabled || (c.head.condition >= 0 && !cv[c.head.condition])) return;
+    C& c = rec[i];
+    if (!c.head.enabled) return;  // a kernel may break itself mid-substep
     project(c, s);
   };
-  if (sleepers_ == 0) {
-    if (reverse)
-      for (std::int32_t i = r.end - 1; i >= r.begin; --i) one(i);
-    else
-      for (std::int32_t i = r.begin; i < r.end; ++i) one(i);
-    return;
-  }
-  std::vector<std::uint64_t>& bits = dormant_[kind_of<C>()];
+  if (first)
+    for (std::int32_t k = r.act; k < r.act_end; ++k) rec[a[k]].head.lambda = rec[a[k]].head.lambda_y = 0;
+  if (reverse)
+    for (std::int32_t k = r.act_end - 1; k >= r.act; --k) one(a[k]);
+  else
+    for (std::int32_t k = r.act; k < r.act_end; ++k) one(a[k]);
+}
+
+// Which records the substep's sweeps solve: enabled ones whose condition holds
+// and that are not dormant (no free node awake, at least one asleep). Nothing
+// of that changes during the sweeps (conditions are evaluated once per substep,
+// nodes sleep and wake only between sweeps), so it is listed once.
+void World::build_active() {
+  active_.clear();
   const Extent e = extent();
-  sweep_awake(r.begin, r.end, reverse, bits.data(), [&](std::int32_t i) {
-    Dormancy d{this};
-    links(v[static_cast<std::size_t>(i)], e, d);
-    if (d.dormant()) {
-      bits[static_cast<std::size_t>(i) >> 6] |= std::uint64_t(1) << (i & 63);
-      return;
-    }
-    one(i);
-  });
+  for (Run& r : runs_) {
+    r.act = static_cast<std::int32_t>(active_.size());
+    for_kind(r.kind, [&](auto& v) {
+      for (std::int32_t i = r.begin; i < r.end; ++i) {
+        const auto& c = v[static_cast<std::size_t>(i)];
+        if (!c.head.enabled || (c.head.condition >= 0 && !cond_val_[c.head.condition])) continue;
+        if (sleepers_ > 0) {
+          Dormancy d{this};
+          links(c, e, d);
+          if (d.dormant()) continue;
+        }
+        active_.push_back(i);
+      }
+    });
+    r.act_end = static_cast<std::int32_t>(active_.size());
+  }
+  active_dirty_ = false;
 }
 
 void World::after_edits() {
+  if (!edits_.empty()) active_dirty_ = true;  // an edit may enable or disable
   for (const Edit& e : edits_) {
     for_kind(e.id.kind, [&](auto& v) {
       auto& c = v[static_cast<std::size_t>(e.id.index)];
@@ -197,6 +182,7 @@ void World::solve(std::int64_t n, bool first, bool odd) {
                 coeffs_.data(), calm_.data(), config_.slop, odd,           n,
                 this};
   const bool reverse = config_.symmetric && odd;
+  if (first && active_dirty_) build_active();
   for (const Run& r : runs_)
     for_kind(r.kind, [&](auto& v) { solve_run(v, r, first, reverse && r.end - r.begin > 1, s); });
 }
