@@ -5,6 +5,7 @@ add_library(fandeck_physics STATIC
   world.cpp
   world_step.cpp
   world_sleep.cpp
+  world_order.cpp
   magic.cpp
   fan.cpp
   catalogue.cpp

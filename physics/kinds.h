@@ -53,6 +53,13 @@ template <class C>
 void prepare_record(C& c) {
   if constexpr (requires { prepare(c); }) prepare(c);
 }
+// The nodes a projection may change (default: every node it links); the
+// solve order keeps records that share a written node in creation order.
+template <class C, class V>
+void writes_of(const C& c, const Extent& e, V&& v) {
+  if constexpr (requires { writes(c, e, v); }) writes(c, e, v);
+  else links(c, e, v);
+}
 template <class C>
 constexpr bool once_per_substep() {
   if constexpr (requires { C::kOncePerSubstep; }) return C::kOncePerSubstep;

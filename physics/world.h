@@ -164,6 +164,7 @@ class World {
   struct Morph { ConstraintId id; float from, to; std::int64_t k0, k1; };
   struct Waker;
   struct Dormancy;
+  struct Leveller;
 
   double substep() const { return dt() / config_.substeps; }
   int particle(int i) const;      // i, or misuse
@@ -174,6 +175,8 @@ class World {
   template <class F> void for_kind(ConstraintKind k, F&& f);
   template <class F> void for_each_kind(F&& f);
   template <class C> void wake_links(const C& c);
+  // A hash of what a record links and writes, its enabled flag and condition:
+  // an edit that changes it changes the adjacency or the solve lists.
   template <class C> std::uint64_t links_print(const C& c) const;
   void wake_record(ConstraintId id);
   void wake_particle(int i);
@@ -193,6 +196,7 @@ class World {
   void sanitize(float h);
   void solve(std::int64_t n, bool first, bool odd);
   void build_active();
+  void sort_by_level(std::int32_t from, std::int32_t levels);
   template <class C>
   void solve_run(std::vector<C>& v, const Run& r, bool first, bool reverse, const Solve& s);
 
@@ -213,6 +217,11 @@ class World {
   // sweeps run over plain index lists instead of testing every record.
   std::vector<std::int32_t> active_;
   bool active_dirty_ = true;
+  // build_active's scratch: per node the highest level that read / wrote it
+  // in the run being listed (valid where lv_gen_ is the run's generation).
+  std::vector<std::int32_t> lv_read_, lv_write_, lv_level_, lv_count_, lv_sorted_;
+  std::vector<std::uint32_t> lv_gen_;
+  std::uint32_t lv_generation_ = 0;
   std::vector<Morph> morphs_;
   struct Edit { ConstraintId id; std::uint64_t links; };
   std::vector<Edit> edits_;  // edited since the last step: re-derive, wake
@@ -278,6 +287,9 @@ std::uint64_t World::links_print(const C& c) const {
     void everything() { h ^= 1; }
   } p;
   links(c, extent(), p);
+  p.h ^= 2;  // then what it writes, and whether it is solved at all
+  writes_of(c, extent(), p);
+  p.particle(c.head.enabled ? 1 : 0), p.particle(c.head.condition);
   return p.h;
 }
 

@@ -8,21 +8,6 @@
 
 namespace fandeck {
 
-
-// Dormant: no free node of the record is awake, and at least one sleeps.
-struct World::Dormancy {
-  const World* w;
-  int awake = 0, sleeping = 0;
-  void node(std::size_t n, float inverse_mass) {
-    if (!(inverse_mass > 0)) return;
-    (w->asleep_[n] ? sleeping : awake) += 1;
-  }
-  void particle(int i) { node(static_cast<std::size_t>(i), w->w_[static_cast<std::size_t>(i)]); }
-  void scalar(int s) { node(static_cast<std::size_t>(w->particle_count() + s), w->sw_[static_cast<std::size_t>(s)]); }
-  void everything() { awake = 1; }
-  bool dormant() const { return awake == 0 && sleeping > 0; }
-};
-
 template <class C>
 void World::solve_run(std::vector<C>& v, const Run& r, bool first, bool reverse, const Solve& s) {
   if constexpr (once_per_substep<C>()) {
@@ -43,40 +28,13 @@ void World::solve_run(std::vector<C>& v, const Run& r, bool first, bool reverse,
     for (std::int32_t k = r.act; k < r.act_end; ++k) one(a[k]);
 }
 
-// Which records the substep's sweeps solve: enabled ones whose condition holds
-// and that are not dormant (no free node awake, at least one asleep). Nothing
-// of that changes during the sweeps (conditions are evaluated once per substep,
-// nodes sleep and wake only between sweeps), so it is listed once.
-void World::build_active() {
-  active_.clear();
-  const Extent e = extent();
-  for (Run& r : runs_) {
-    r.act = static_cast<std::int32_t>(active_.size());
-    for_kind(r.kind, [&](auto& v) {
-      for (std::int32_t i = r.begin; i < r.end; ++i) {
-        const auto& c = v[static_cast<std::size_t>(i)];
-        if (!c.head.enabled || (c.head.condition >= 0 && !cond_val_[c.head.condition])) continue;
-        if (sleepers_ > 0) {
-          Dormancy d{this};
-          links(c, e, d);
-          if (d.dormant()) continue;
-        }
-        active_.push_back(i);
-      }
-    });
-    r.act_end = static_cast<std::int32_t>(active_.size());
-  }
-  active_dirty_ = false;
-}
-
 void World::after_edits() {
-  if (!edits_.empty()) active_dirty_ = true;  // an edit may enable or disable
   for (const Edit& e : edits_) {
     for_kind(e.id.kind, [&](auto& v) {
       auto& c = v[static_cast<std::size_t>(e.id.index)];
       prepare_record(c);
       wake_links(c);
-      if (links_print(c) != e.links) adj_dirty_ = true;
+      if (links_print(c) != e.links) adj_dirty_ = active_dirty_ = true;
     });
   }
   edits_.clear();

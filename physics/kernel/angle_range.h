@@ -93,6 +93,15 @@ void links(const AngleRange& c, const Extent&, V&& v) {
   if (c.scalar >= 0) v.scalar(c.scalar);
 }
 
+// What its projection may change: the scalar only when it pushes it (many
+// ranges read one open state; they need not be solved one after another).
+template <class V>
+void writes(const AngleRange& c, const Extent&, V&& v) {
+  v.particle(c.p), v.particle(c.q);
+  if (c.r0 >= 0) v.particle(c.r0), v.particle(c.r1);
+  if (c.scalar >= 0 && c.push_scalar) v.scalar(c.scalar);
+}
+
 // The violation, by products only (no trigonometry); false inside.
 inline bool angle_error(const AngleRange& c, glm::vec2 u, glm::vec2 rv, float uu, float rr, float& C, bool& above) {
   const glm::vec2 rm{c.cos_mid * rv.x - c.sin_mid * rv.y, c.sin_mid * rv.x + c.cos_mid * rv.y};
