@@ -8,8 +8,9 @@
 
 namespace fandeck {
 
+// Flattened: each kind's projection inlined into its own loop (no call per record).
 template <class C>
-void World::solve_run(std::vector<C>& v, const Run& r, bool first, bool reverse, const Solve& s) {
+[[gnu::flatten]] void World::solve_run(std::vector<C>& v, const Run& r, bool first, bool reverse, const Solve& s) {
   if constexpr (once_per_substep<C>()) {
     if (!first) return;
   }

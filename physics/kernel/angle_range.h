@@ -39,6 +39,7 @@ struct AngleRange {
   float cos_mid = 1, sin_mid = 0, sin2_half = 0;
   float cos_lo = 1, sin_lo = 0, cos_hi = 1, sin_hi = 0;
   bool wide = false;  // half-width > 90 degrees (test the complement cone)
+  bool point = false;  // lo == hi: an angle spring, never inside
   float at_scalar = 0;  // the scalar value the derived fields are for (NaN: none yet)
   ConstraintHead head{};  // last, so designated initialisers can skip it
 };
@@ -59,6 +60,7 @@ inline void derive(AngleRange& c, float lo, float hi) {
   c.cos_mid = std::cos(mid);
   c.sin_mid = std::sin(mid);
   c.wide = half > 0.5f * kPi;
+  c.point = lo == hi;
   const float sh = std::sin(c.wide ? kPi - half : half);
   c.sin2_half = sh * sh;
   c.cos_lo = std::cos(lo);
@@ -107,6 +109,12 @@ inline bool angle_error(const AngleRange& c, glm::vec2 u, glm::vec2 rv, float uu
   const glm::vec2 rm{c.cos_mid * rv.x - c.sin_mid * rv.y, c.sin_mid * rv.x + c.cos_mid * rv.y};
   const float cs = rm.x * u.x + rm.y * u.y, sn = rm.x * u.y - rm.y * u.x;
   const float nn = uu * rr;
+  if (c.point) {  // the bound is the mid direction: measure from it at once
+    above = sn > 0;
+    const float inv = 1 / std::sqrt(nn);
+    C = pseudo_angle(sn * inv, cs * inv);
+    return true;
+  }
   const bool inside = c.wide ? !(cs < 0 && sn * sn < c.sin2_half * nn) : (cs >= 0 && sn * sn <= c.sin2_half * nn);
   if (inside) return false;
   // Outside: measure from the nearer bound, where the pseudo-angle is
@@ -175,11 +183,12 @@ inline void project(AngleRange& c, const Solve& s) {
       sv = want;
     }
   }
-  x[c.q] += (wq * dl) * gu;
-  x[c.p] -= (wp * dl) * gu;
+  // Weightless ends (a hinge, the held side of a shock) are not written.
+  if (wq != 0) x[c.q] += (wq * dl) * gu;
+  if (wp != 0) x[c.p] -= (wp * dl) * gu;
   if (c.r0 >= 0) {
-    x[c.r1] -= (wr1 * dl) * gr;
-    x[c.r0] += (wr0 * dl) * gr;
+    if (wr1 != 0) x[c.r1] -= (wr1 * dl) * gr;
+    if (wr0 != 0) x[c.r0] += (wr0 * dl) * gr;
   }
 }
 
