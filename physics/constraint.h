@@ -51,7 +51,9 @@ struct Extent {
   bool has_body(int b) const { return b >= 0 && b < bodies; }
 };
 
-// What a kernel reads and writes during a substep's solve.
+// What a kernel reads and writes during a substep's solve. Contract: a
+// projection changes no node whose inverse mass here (w, sw) is 0, so a
+// record whose free nodes all sleep can be solved as a no-op.
 struct Solve {
   glm::vec2* x;          // positions (written)
   glm::vec2* xp;         // previous positions (velocity = x - xp)
@@ -70,6 +72,8 @@ struct Solve {
   bool odd;              // odd iteration (sweeps backward when symmetric)
   std::int64_t substep;  // substeps done before this one (clock of timed magic)
   World* world;          // for custom constraints only
+  const float* sw_own;   // scalars' own inverse masses: 0 when pinned (sw is
+                         // also 0 while one sleeps)
 
   void keep_awake(int particle) const { calm[particle] = 0; }
 };

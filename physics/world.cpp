@@ -98,8 +98,9 @@ void World::set_inverse_mass(int i, float w) {
   wake_particle(i);
   if (w_[k] == 0) ++awake_free_;
   if (w == 0) --awake_free_;
+  const bool pinned_changed = (w_[k] == 0) != (w == 0);
   w_[k] = wk_[k] = w;
-  active_dirty_ = true;  // a pin counts for no record's dormancy
+  if (pinned_changed) adj_dirty_ = true;  // a pin counts for no record's dormancy: recount
 }
 
 glm::vec2 World::velocity(int i) const {

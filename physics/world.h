@@ -33,6 +33,7 @@
 // kind) is reported at once through misuse() (physics/maths.h).
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <functional>
 #include <span>
@@ -160,7 +161,7 @@ class World {
  private:
   // A run: records [begin, end) of one kind, consecutive in creation order;
   // active_[act, act_end) lists those the next sweeps solve (see build_active).
-  struct Run { ConstraintKind kind; std::int32_t begin, end, act = 0, act_end = 0; };
+  struct Run { ConstraintKind kind; std::int32_t begin, end, listed = 0, listed_end = 0, act = 0, act_end = 0; };
   struct Morph { ConstraintId id; float from, to; std::int64_t k0, k1; };
   struct Waker;
   struct Dormancy;
@@ -195,7 +196,10 @@ class World {
   void integrate(float h);
   void sanitize(float h);
   void solve(std::int64_t n, bool first, bool odd);
+  void build_listed();
   void build_active();
+  void count_sleep(std::size_t node, int d_awake, int d_asleep);
+  void count_all_sleep();
   void sort_by_level(std::int32_t from, std::int32_t levels);
   template <class C>
   void solve_run(std::vector<C>& v, const Run& r, bool first, bool reverse, const Solve& s);
@@ -215,8 +219,14 @@ class World {
   // creation order per run. Rebuilt only when one of those can have changed
   // (an add, edit, enable, flight, condition change, sleep or wake), so the
   // sweeps run over plain index lists instead of testing every record.
-  std::vector<std::int32_t> active_;
-  bool active_dirty_ = true;
+  // listed_ holds every enabled record whose condition holds, by level;
+  // active_ is listed_ less the dormant records, filtered again whenever a
+  // node falls asleep or wakes (per record counts of its free nodes awake and
+  // asleep make that a pass over bytes, not over the records' links).
+  std::vector<std::int32_t> listed_, active_;
+  bool active_dirty_ = true, sleep_changed_ = true;
+  std::vector<std::int32_t> rec_awake_, rec_asleep_;  // per record (kind_base_ + index)
+  std::array<std::int32_t, Kinds::size + 1> kind_base_{};
   // build_active's scratch: per node the highest level that read / wrote it
   // in the run being listed (valid where lv_gen_ is the run's generation).
   std::vector<std::int32_t> lv_read_, lv_write_, lv_level_, lv_count_, lv_sorted_;

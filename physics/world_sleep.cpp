@@ -26,7 +26,7 @@ void World::rouse(int node) {
   const int P = particle_count();
   if (node < P) wk_[n] = w_[n];
   else swk_[n - P] = sw_[n - P];
-  active_dirty_ = true;  // its dormant records are solved again (multipliers from 0)
+  count_sleep(n, +1, -1);  // its dormant records are solved again (multipliers from 0)
 }
 
 void World::wake_all() {
@@ -49,7 +49,7 @@ void World::fall_asleep(int node) {
   moving_[n] = 0;
   ++sleepers_;
   --awake_free_;
-  active_dirty_ = true;
+  count_sleep(n, -1, +1);
   const int P = particle_count();
   if (node < P) {
     wk_[n] = 0;
@@ -94,6 +94,7 @@ void World::rebuild_adjacency() {
   fill.assign(adj_start_.begin(), adj_start_.end() - 1);
   each({P, 0, &adj_start_, &fill, &adj_});
   adj_dirty_ = false;
+  count_all_sleep();
 }
 
 // Before the solve: a node that moves wakes every sleeper it shares an active

@@ -139,9 +139,9 @@ void World::solve(std::int64_t n, bool first, bool odd) {
   const Solve s{x_.data(),    xp_.data(),    wk_.data(),    s_.data(),      sp_.data(),
                 swk_.data(),  s_lo_.data(),  s_hi_.data(),  bodies_.data(), rest_.data(),
                 coeffs_.data(), calm_.data(), config_.slop, odd,           n,
-                this};
+                this,         sw_.data()};
   const bool reverse = config_.symmetric && odd;
-  if (first && active_dirty_) build_active();
+  if (first && (active_dirty_ || sleep_changed_)) build_active();
   for (const Run& r : runs_)
     for_kind(r.kind, [&](auto& v) { solve_run(v, r, first, reverse && r.end - r.begin > 1, s); });
 }

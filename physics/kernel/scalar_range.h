@@ -28,7 +28,7 @@ inline void project(ScalarRange& c, const Solve& s) {
   const float C = v < c.lo ? v - c.lo : (v > c.hi ? v - c.hi : 0);
   if (C == 0) return;
   if (!(W > 0)) {
-    s.s[c.s] -= C;  // a pinned scalar is simply clamped
+    if (!(s.sw_own[c.s] > 0)) s.s[c.s] -= C;  // a pinned scalar is simply clamped (a sleeper stays)
     return;
   }
   float l = 0;
