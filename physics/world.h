@@ -8,7 +8,9 @@
 //   1. advances morphs (rest lengths or shapes changing over time),
 //   2. Verlet-integrates every awake particle and scalar (velocity is x - x_prev),
 //   3. evaluates the conditions once,
-//   4. runs `iterations` sweeps over the constraints in creation order,
+//   4. runs `iterations` sweeps over the constraints in creation order
+//      (solved from lists kept between steps, ordered by level: the same
+//      bits as creation order, see world_order.cpp),
 //   5. repairs anything non-finite and caps speeds (no NaN, bounded energy).
 // Nothing reads a clock: time advances only through step()/advance_*(), and
 // the same calls give bit-identical positions (fixed order, no unordered
