@@ -8,7 +8,9 @@
 //   1. advances morphs (rest lengths or shapes changing over time),
 //   2. Verlet-integrates every awake particle and scalar (velocity is x - x_prev),
 //   3. evaluates the conditions once,
-//   4. runs `iterations` sweeps over the constraints in creation order,
+//   4. runs `iterations` sweeps over the constraints in creation order
+//      (solved from lists kept between steps, ordered by level: the same
+//      bits as creation order, see world_order.cpp),
 //   5. repairs anything non-finite and caps speeds (no NaN, bounded energy).
 // Nothing reads a clock: time advances only through step()/advance_*(), and
 // the same calls give bit-identical positions (fixed order, no unordered
@@ -33,6 +35,7 @@
 // kind) is reported at once through misuse() (physics/maths.h).
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <functional>
 #include <span>
@@ -158,10 +161,13 @@ class World {
   std::int64_t repairs() const { return repairs_; }
 
  private:
-  struct Run { ConstraintKind kind; std::int32_t begin, end; };
+  // A run: records [begin, end) of one kind, consecutive in creation order;
+  // active_[act, act_end) lists those the next sweeps solve (see build_active).
+  struct Run { ConstraintKind kind; std::int32_t begin, end, listed = 0, listed_end = 0, act = 0, act_end = 0; };
   struct Morph { ConstraintId id; float from, to; std::int64_t k0, k1; };
   struct Waker;
   struct Dormancy;
+  struct Leveller;
 
   double substep() const { return dt() / config_.substeps; }
   int particle(int i) const;      // i, or misuse
@@ -172,6 +178,8 @@ class World {
   template <class F> void for_kind(ConstraintKind k, F&& f);
   template <class F> void for_each_kind(F&& f);
   template <class C> void wake_links(const C& c);
+  // A hash of what a record links and writes, its enabled flag and condition:
+  // an edit that changes it changes the adjacency or the solve lists.
   template <class C> std::uint64_t links_print(const C& c) const;
   void wake_record(ConstraintId id);
   void wake_particle(int i);
@@ -190,6 +198,11 @@ class World {
   void integrate(float h);
   void sanitize(float h);
   void solve(std::int64_t n, bool first, bool odd);
+  void build_listed();
+  void build_active();
+  void count_sleep(std::size_t node, int d_awake, int d_asleep);
+  void count_all_sleep();
+  void sort_by_level(std::int32_t from, std::int32_t levels);
   template <class C>
   void solve_run(std::vector<C>& v, const Run& r, bool first, bool reverse, const Solve& s);
 
@@ -204,6 +217,23 @@ class World {
   std::vector<StiffnessCoeffs> coeffs_;
   Kinds::Stores stores_;
   std::vector<Run> runs_;
+  // The records a substep solves: enabled, condition true, not dormant, in
+  // creation order per run. Rebuilt only when one of those can have changed
+  // (an add, edit, enable, flight, condition change, sleep or wake), so the
+  // sweeps run over plain index lists instead of testing every record.
+  // listed_ holds every enabled record whose condition holds, by level;
+  // active_ is listed_ less the dormant records, filtered again whenever a
+  // node falls asleep or wakes (per record counts of its free nodes awake and
+  // asleep make that a pass over bytes, not over the records' links).
+  std::vector<std::int32_t> listed_, active_;
+  bool active_dirty_ = true, sleep_changed_ = true;
+  std::vector<std::int32_t> rec_awake_, rec_asleep_;  // per record (kind_base_ + index)
+  std::array<std::int32_t, Kinds::size + 1> kind_base_{};
+  // build_active's scratch: per node the highest level that read / wrote it
+  // in the run being listed (valid where lv_gen_ is the run's generation).
+  std::vector<std::int32_t> lv_read_, lv_write_, lv_level_, lv_count_, lv_sorted_;
+  std::vector<std::uint32_t> lv_gen_;
+  std::uint32_t lv_generation_ = 0;
   std::vector<Morph> morphs_;
   struct Edit { ConstraintId id; std::uint64_t links; };
   std::vector<Edit> edits_;  // edited since the last step: re-derive, wake
@@ -211,12 +241,11 @@ class World {
   // Sleeping, per node (particles, then scalars): substeps in a row at rest,
   // asleep, moving this substep. A sleeping node is immovable to constraints
   // (wk_ = 0) until a moving neighbour or a write wakes it; a record whose
-  // nodes all sleep is dormant (a bit) and skipped unread.
+  // nodes all sleep is dormant: left out of active_.
   std::vector<std::uint16_t> calm_;
   std::vector<std::uint8_t> asleep_, moving_;
   std::vector<float> wk_, swk_;            // inverse masses the kernels see
   std::vector<std::uint32_t> adj_start_, adj_;  // node -> (kind << 24 | index)
-  std::vector<std::vector<std::uint64_t>> dormant_;  // per kind, a bit per record
   std::uint16_t calm_needed_ = 30;
   int sleepers_ = 0, awake_free_ = 0;      // nodes asleep; free nodes awake
   bool adj_dirty_ = true;
@@ -270,6 +299,9 @@ std::uint64_t World::links_print(const C& c) const {
     void everything() { h ^= 1; }
   } p;
   links(c, extent(), p);
+  p.h ^= 2;  // then what it writes, and whether it is solved at all
+  writes_of(c, extent(), p);
+  p.particle(c.head.enabled ? 1 : 0), p.particle(c.head.condition);
   return p.h;
 }
 
@@ -290,7 +322,7 @@ ConstraintId World::add(C c, Stiffness s, int condition) {
   c.head.condition = static_cast<std::int16_t>(condition);
   prepare_record(c);
   wake_links(c);
-  adj_dirty_ = true;
+  adj_dirty_ = active_dirty_ = true;
   auto& v = store<C>();
   const auto index = static_cast<std::int32_t>(v.size());
   v.push_back(c);

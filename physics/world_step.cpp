@@ -8,81 +8,25 @@
 
 namespace fandeck {
 
-namespace {
-
-// Visits records b..e (backward if `reverse`), skipping dormant ones by their
-// bit, 64 at a time when a whole word rests.
-template <class F>
-inline void sweep_awake(std::int32_t b, std::int32_t e, bool reverse, const std::uint64_t* bits, F&& f) {
-  if (!reverse) {
-    for (std::int32_t i = b; i < e;) {
-      const std::uint64_t word = bits[i >> 6];
-      if ((i & 63) == 0 && word == ~std::uint64_t(0) && i + 64 <= e) {
-        i += 64;
-        continue;
-      }
-      if (!((word >> (i & 63)) & 1)) f(i);
-      ++i;
-    }
-  } else {
-    for (std::int32_t i = e - 1; i >= b;) {
-      const std::uint64_t word = bits[i >> 6];
-      if ((i & 63) == 63 && word == ~std::uint64_t(0) && i - 63 >= b) {
-        i -= 64;
-        continue;
-      }
-      if (!((word >> (i & 63)) & 1)) f(i);
-      --i;
-    }
-  }
-}
-
-}  // namespace
-
-// Dormant: no free node of the record is awake, and at least one sleeps.
-struct World::Dormancy {
-  const World* w;
-  int awake = 0, sleeping = 0;
-  void node(std::size_t n, float inverse_mass) {
-    if (!(inverse_mass > 0)) return;
-    (w->asleep_[n] ? sleeping : awake) += 1;
-  }
-  void particle(int i) { node(static_cast<std::size_t>(i), w->w_[static_cast<std::size_t>(i)]); }
-  void scalar(int s) { node(static_cast<std::size_t>(w->particle_count() + s), w->sw_[static_cast<std::size_t>(s)]); }
-  void everything() { awake = 1; }
-  bool dormant() const { return awake == 0 && sleeping > 0; }
-};
-
+// Flattened: each kind's projection inlined into its own loop (no call per record).
 template <class C>
-void World::solve_run(std::vector<C>& v, const Run& r, bool first, bool reverse, const Solve& s) {
+[[gnu::flatten]] void World::solve_run(std::vector<C>& v, const Run& r, bool first, bool reverse, const Solve& s) {
   if constexpr (once_per_substep<C>()) {
     if (!first) return;
   }
-  const std::uint8_t* const cv = cond_val_.data();
+  C* const rec = v.data();
+  const std::int32_t* const a = active_.data();
   auto one = [&](std::int32_t i) {
-    C& c = v[static_cast<std::size_t>(i)];
-    if (first) c.head.lambda = c.head.lambda_y = 0;
-    if (!c.head.enabled || (c.head.condition >= 0 && !cv[c.head.condition])) return;
+    C& c = rec[i];
+    if (!c.head.enabled) return;  // a kernel may break itself mid-substep
     project(c, s);
   };
-  if (sleepers_ == 0) {
-    if (reverse)
-      for (std::int32_t i = r.end - 1; i >= r.begin; --i) one(i);
-    else
-      for (std::int32_t i = r.begin; i < r.end; ++i) one(i);
-    return;
-  }
-  std::vector<std::uint64_t>& bits = dormant_[kind_of<C>()];
-  const Extent e = extent();
-  sweep_awake(r.begin, r.end, reverse, bits.data(), [&](std::int32_t i) {
-    Dormancy d{this};
-    links(v[static_cast<std::size_t>(i)], e, d);
-    if (d.dormant()) {
-      bits[static_cast<std::size_t>(i) >> 6] |= std::uint64_t(1) << (i & 63);
-      return;
-    }
-    one(i);
-  });
+  if (first)
+    for (std::int32_t k = r.act; k < r.act_end; ++k) rec[a[k]].head.lambda = rec[a[k]].head.lambda_y = 0;
+  if (reverse)
+    for (std::int32_t k = r.act_end - 1; k >= r.act; --k) one(a[k]);
+  else
+    for (std::int32_t k = r.act; k < r.act_end; ++k) one(a[k]);
 }
 
 void World::after_edits() {
@@ -91,7 +35,7 @@ void World::after_edits() {
       auto& c = v[static_cast<std::size_t>(e.id.index)];
       prepare_record(c);
       wake_links(c);
-      if (links_print(c) != e.links) adj_dirty_ = true;
+      if (links_print(c) != e.links) adj_dirty_ = active_dirty_ = true;
     });
   }
   edits_.clear();
@@ -195,8 +139,9 @@ void World::solve(std::int64_t n, bool first, bool odd) {
   const Solve s{x_.data(),    xp_.data(),    wk_.data(),    s_.data(),      sp_.data(),
                 swk_.data(),  s_lo_.data(),  s_hi_.data(),  bodies_.data(), rest_.data(),
                 coeffs_.data(), calm_.data(), config_.slop, odd,           n,
-                this};
+                this,         sw_.data()};
   const bool reverse = config_.symmetric && odd;
+  if (first && (active_dirty_ || sleep_changed_)) build_active();
   for (const Run& r : runs_)
     for_kind(r.kind, [&](auto& v) { solve_run(v, r, first, reverse && r.end - r.begin > 1, s); });
 }
