@@ -35,7 +35,7 @@ void add_kiosk_commands(CLI::App& app, int* result) {
 
   static std::string socket = default_config().control.socket;
   auto* ctl = app.add_subcommand("ctl", "Send a command to the running daemon's control socket: open | close | "
-                                        "lock on|off | grid on|off | reorient ID | state | screenshot PATH | reload | subscribe | metrics; "
+                                        "lock on|off | grid on|off | magic on|off | reorient ID | state | screenshot PATH | reload | subscribe | metrics; "
                                         "`table N CMD` acts on table N");
   ctl->add_option("--control", socket, "control socket path");
   // Everything after the options is the command, even "reorient -1".

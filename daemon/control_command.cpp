@@ -64,9 +64,9 @@ std::variant<ControlCommand, std::string> parse_control_command(std::string_view
                : verb == "metrics" ? Verb::metrics
                                   : Verb::subscribe;
     error = arity(0, std::string(verb).c_str());
-  } else if (verb == "lock" || verb == "grid") {
-    cmd.verb = verb == "lock" ? Verb::lock : Verb::grid;
-    const char* usage = verb == "lock" ? "lock on|off" : "grid on|off";
+  } else if (verb == "lock" || verb == "grid" || verb == "magic") {
+    cmd.verb = verb == "lock" ? Verb::lock : verb == "grid" ? Verb::grid : Verb::magic;
+    const char* usage = verb == "lock" ? "lock on|off" : verb == "grid" ? "grid on|off" : "magic on|off";
     error = arity(1, usage);
     if (error.empty()) {
       if (w[1] == "on") {

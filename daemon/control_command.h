@@ -1,6 +1,6 @@
 // ControlCommand: one line of the control socket protocol, parsed.
 //
-//   open | close | lock on|off | grid on|off | reorient ID | state
+//   open | close | lock on|off | grid on|off | magic on|off | reorient ID | state
 //   | screenshot PATH | reload | subscribe | metrics
 //
 // Any of them may start with `table N`: it acts on table N ([[table]]
@@ -16,9 +16,9 @@
 namespace fandeck {
 
 struct ControlCommand {
-  enum class Verb { open, close, lock, grid, reorient, state, screenshot, reload, subscribe, metrics };
+  enum class Verb { open, close, lock, grid, magic, reorient, state, screenshot, reload, subscribe, metrics };
   Verb verb = Verb::state;
-  bool on = false;      // lock, grid
+  bool on = false;      // lock, grid, magic
   int id = 0;           // reorient: the blade id
   std::string path;     // screenshot: where to write the PNG
   int table = 0;        // `table N ...`: which table it acts on

@@ -38,6 +38,8 @@ class Commands : public ControlHandler {
         if (!fan.set_lock(c.on, t)) return refuse("the lock is not available");
         break;
       case ControlCommand::Verb::grid: fan.set_grid(c.on, t); break;
+      // Scene 0 (off) or the paper's magic (on), at run time: the reply says which.
+      case ControlCommand::Verb::magic: fan.set_magic(c.on, t); return {{"ok", true}, {"magic", fan.magic()}};
       case ControlCommand::Verb::reorient:
         if (c.id < 0 || c.id >= fan.blade_count()) return refuse("no blade " + std::to_string(c.id));
         if (!fan.reorient(c.id, t)) return refuse("cannot re-orient to blade " + std::to_string(c.id));

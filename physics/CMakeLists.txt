@@ -7,6 +7,8 @@ add_library(fandeck_physics STATIC
   world_sleep.cpp
   magic.cpp
   fan.cpp
+  fan_layout.cpp
+  fan_rules.cpp
   catalogue.cpp
 )
 target_include_directories(fandeck_physics PUBLIC ${PROJECT_SOURCE_DIR})

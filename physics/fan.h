@@ -7,11 +7,12 @@
 // Time never comes from a clock, so replaying the same events at any speed,
 // chunked any way, gives bit-identical state. Velocities are px/s.
 //
-// Model: the cover (heavy) hinges at the ring; N category blades hinge on the
-// ring, each with M sub-blades hinged on it. Open state and each category's
-// bloom are scalar properties in the world, which the ordering ranges and
-// spread springs read (the cover's pair also pushes the open state while the
-// cover is dragged, which is how a cover drag opens or closes the fan).
+// Model (the paper's listing, declared in one table in fan.cpp): the heavy
+// cover hinges at the ring; N category blades hinge on the ring through a
+// hinge that breaks by distance (detach), each with M sub-blades hinged on
+// it. Every behaviour is a constraint with a kind, a strength (a named
+// slider below) and a condition (magic, open state, lock, grid, attached);
+// intents change goals and conditions.
 #pragma once
 
 #include <array>
@@ -32,29 +33,34 @@ struct FanParams {
   float cover_deg = -170;        // cover direction at start (pointing left)
   float blade_length = 300, blade_width = 60;  // px (width at the tip)
   float sub_length = 170, sub_width = 40;      // px
-  float sub_hinge = 0.55f;       // where sub-blades hinge along their blade (0 ring, 1 tip)
+  // Where sub-blades hinge along their blade (0 ring, 1 tip), at most where a
+  // folded sub-blade's tip meets its blade's tip (nothing sticks out).
+  float sub_hinge = 1;
   float cover_inverse_mass = 0.3f;   // the cover is 3x a blade: it yields to a pushed stack...
   float ring_inverse_mass = 0.005f;  // ...its rivet is 200x: a drag across the cover
                                      // turns it about the ring, a pull along it moves the fan
   float blade_inverse_mass = 1, sub_inverse_mass = 2;
-  // Open: slots every open_deg, neighbours never closer than min_deg nor
-  // further apart than max_deg; closed: stacked within closed_deg.
+  // Open: slots every open_deg, neighbours never closer than min_deg;
+  // while opening or closing no further apart than max_deg; closed: stacked
+  // within closed_deg. Open and at rest, a blade stays where it is put.
   float open_deg = 12, min_deg = 6, max_deg = 20, closed_deg = 0.5f;
-  float sub_open_deg = 8, sub_min_deg = 4, sub_max_deg = 12;  // the same for sub-blades
-  float spread_hz = 2.5f, spread_zeta = 0.6f;  // spread springs: the jiggle that settles
-  float drift_s = 0.35f;         // open/close and bloom drift: 90 % in this time
+  float sub_open_deg = 13, sub_min_deg = 6, sub_max_deg = 18;  // the same for sub-blades
+  float spread_hz = 3, spread_zeta = 0.6f;  // spacing and grouping springs: the jiggle that settles
+  float drift_s = 0.3f;          // open/close and bloom drift: 90 % in this time
   float damping_per_s = 4;       // air: a flicked blade glides |v| / damping px
   // The paper's design-time sliders, strength in [0, 1] (1 = rigid); exposed
   // in the TOML config. Lower is softer and bouncier.
   float lock_strength = 0.85f;
   float reorient_strength = 0.5f;
   float grid_strength = 0.7f;
-  // Detach: pull a blade's gripped point detach_px past its reach (a finger
-  // on the cover); the fan kicks by jerk_px_s. Re-attach: let go within
-  // attach_px of the ring, and it slots in within dock_s.
-  float detach_px = 40, jerk_px_s = 80, attach_px = 60, dock_s = 0.25f;
-  AimCone aim{0.35f, 250, 0.3f}; // lucky shot: 20 degrees either side
-  float grid_s = 0.6f, grid_gap = 16;  // grid flights arrive within grid_s; px between cells
+  // Detach: with a finger on the cover, a blade pulled off its rivet tears
+  // once its hinge (a stiff spring, hinge_hz) stretches detach_px; the fan
+  // feels only the hinge's pull (a small jerk). Re-attach: bring the blade's
+  // hinge within attach_px of the ring (it slots in within dock_s), or toss it.
+  float hinge_hz = 30, detach_px = 18, jerk_px_s = 40, attach_px = 60, dock_s = 0.25f;
+  AimCone aim{0.61f, 250, 0.3f}; // lucky shot: 35 degrees either side
+  float edge_hz = 8;             // the screen's edge pushes loose blades back in
+  float grid_s = 0.6f, grid_gap = 16;  // grid flights: most of the way in grid_s; px between cells
   bool magic = true;             // false = scene 0: natural constraints only
   // 120 Hz, 8 iterations; rest below 2 px/s (a creep nobody sees) so an idle fan sleeps.
   WorldConfig world{.iterations = 8, .sleep_speed = 2};
@@ -71,8 +77,10 @@ struct Part {
 class Fan {
  public:
   explicit Fan(Catalogue catalogue = demo_catalogue(), FanParams params = {});
+  Fan(const Fan&) = delete;  // its conditions point back at it
+  Fan& operator=(const Fan&) = delete;
 
-  Part hit_test(glm::vec2 p) const;
+  Part hit_test(glm::vec2 p) const;  // the topmost part drawn there
   // A finger lands on a part (usually hit_test's answer) and grips it there.
   bool finger_begin(int finger, Part part, glm::vec2 p, std::int64_t t_us);
   void finger_move(int finger, glm::vec2 p, std::int64_t t_us);
@@ -81,6 +89,8 @@ class Fan {
   bool set_lock(bool on, std::int64_t t_us);  // false in scene 0
   bool reorient(int blade, std::int64_t t_us);  // -1 stops; false if not possible
   bool set_grid(bool on, std::int64_t t_us);
+  // Scene 0 (false) or the paper's magic (true), at run time; true once done.
+  bool set_magic(bool on, std::int64_t t_us);
   void resize(float width, float height, std::int64_t t_us);
   void advance_to(std::int64_t t_us);         // run the fixed steps up to t_us
 
@@ -89,9 +99,10 @@ class Fan {
 
   float open() const { return world_.scalar(open_); }
   // Locked: by set_lock, or by two fingers on the cover.
-  bool locked() const { return locked_ || (params_.magic && cover_fingers() >= 2); }
+  bool locked() const { return magic_ && (locked_ || cover_fingers() >= 2); }
   bool grid() const { return grid_; }
-  bool attached(int blade) const { return blades_[blade].attached; }
+  bool magic() const { return magic_; }
+  bool attached(int blade) const { return seated(blade); }  // on the ring (a docking blade once it lands)
   bool expanded(int blade) const { return world_.get<ScalarGoal>(blades_[blade].bloom_goal).goal > 0.5f; }
   int blade_count() const { return static_cast<int>(blades_.size()); }
   const FanParams& params() const { return params_; }
@@ -99,44 +110,60 @@ class Fan {
   // Pivot and tip particles of the cover (blade -1), a blade, or a sub-blade.
   std::array<int, 2> particles(Part part) const;
   float angle(Part part) const;  // radians
+  std::vector<int> draw_order() const;  // bottom to top: blade indices, -1 the cover
 
  private:
+  // The conditions of the constraint table (fan.cpp), per blade where it matters.
+  enum class Rule : std::uint8_t { ordered, spacing, grouped, locked, turning, loose, grid, blooming, anchored };
   struct Blade {
-    int body = -1, pivot = -1, tip = -1, bloom = -1;  // bloom: scalar
-    ConstraintId hinge, order, spread, lock, turn, hold_pivot, hold_tip, bloom_goal;
+    int body = -1, pivot = -1, tip = -1, bloom = -1, pred = -1;  // bloom: scalar; pred: attached predecessor
+    ConstraintId hinge, gap_min, gap_max, span, spread, group, lock, turn, hold[2], edge[2], bloom_goal;
     Flight flight;
-    std::vector<Flight> sub_flight;
-    bool attached = true, docking = false;
+    std::vector<Flight> sub_flight;  // folded along, so they bring no swing of their own
+    bool was_seated = true, docking = false, strayed = false;  // strayed: taken away since torn off
+    float grid_rel = 0;  // angle from the cover before the grid (undo)
     std::vector<int> sub_body;
   };
   struct Finger { int id = -1; Part part; ConstraintId grip; };  // id -1: free slot
 
+  void declare();  // the table
+  void declare_blade(int i);
+  void declare_subs(int i);
+  bool holds(Rule r, int blade) const;
+  int rule(Rule r, int blade = -1);
   int add_blade_body(glm::vec2 pivot, float angle, float length, float inverse_mass);
+  float sub_hinge() const;
+  bool seated(int b) const { return world_.enabled(blades_[b].hinge); }
+  bool spacing() const;
   void relink();
-  void set_anchor(bool on);
-  void detach(int b, glm::vec2 toward);
+  void arm_breaks();
+  void seat(int b, bool on);
+  void torn(int b);
   void dock(int b, float seconds, float angle);
-  void fly(int b, Pose pose, float seconds);
-  void restore_mass(Part part);
-  void hold(Blade& b, bool on);
-  void land_all(Blade& b);
-  void aim(ConstraintId id, float angle, bool on);
+  void land_all(int b);
+  void let_go(Finger& f, glm::vec2 velocity);
+  void after_cover_release();
   void on_step();
   void capture_lock();
+  void capture_group(bool even);
+  void aim(ConstraintId id, float angle);
+  void place_cells();
+  void apply_magic();
   float slot_angle(int b) const;
   Pose cell(int b) const;
   Finger* finger(int id);
   int cover_fingers() const;
+  int blade_fingers() const;
 
   Catalogue cat_;
   FanParams params_;
   World world_;
   int cover_body_ = -1, ring_ = -1, cover_tip_ = -1, open_ = -1;
-  ConstraintId open_goal_, wrap_, reorient_spring_, anchor_[2];
+  ConstraintId open_goal_, cover_turn_, anchor_[2];
   std::vector<Blade> blades_;
   std::array<Finger, 4> fingers_{};
   glm::vec2 size_{1280, 800};
-  bool locked_ = false, grid_ = false;
+  bool magic_ = true, locked_ = false, grid_ = false;
   int reorient_ = -1;
 };
 

@@ -32,6 +32,10 @@ struct FanSnapshot {
   bool grid = false;
   BladeSnapshot cover;
   std::vector<BladeSnapshot> blades;  // category blades, catalogue order
+  // Draw order, bottom to top: blade indices, -1 the cover (empty: blades in
+  // catalogue order, then the cover). A bloomed family lies above its
+  // neighbours, a loose blade above everything.
+  std::vector<int> order;
 };
 
 }  // namespace fandeck

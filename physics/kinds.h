@@ -13,6 +13,8 @@
 #include "physics/kernel/custom.h"
 #include "physics/kernel/distance.h"
 #include "physics/kernel/grab.h"
+#include "physics/kernel/hinge.h"
+#include "physics/kernel/homing.h"
 #include "physics/kernel/pivot.h"
 #include "physics/kernel/point_goal.h"
 #include "physics/kernel/scalar_goal.h"
@@ -29,7 +31,7 @@ struct KindList {
 };
 
 using Kinds = KindList<Distance, Pivot, AngleRange, Bounds, PointGoal, CentreGoal, ShapeMatch,
-                       ScalarGoal, ScalarRange, Grab, Telekinesis, Custom>;
+                       ScalarGoal, ScalarRange, Grab, Telekinesis, Custom, Hinge, Homing>;
 
 namespace detail {
 template <class C, class... K>

@@ -71,31 +71,44 @@ void release_grip(World& w, ConstraintId slot, glm::vec2 velocity) {
   if (g.b != g.a) w.set_velocity(g.b, vb + (wb * t) * dv);
 }
 
-Flight add_flight(World& w, int body) {
+Flight add_flight(World& w, int body, bool momentum) {
   if (body < 0 || body >= w.body_count()) return {};
   const Body& B = w.body(body);
   Flight f{body, {}};
   for (int k = 0; k < B.count; ++k) {
-    Telekinesis t;
-    t.p = B.first + k;
-    t.goal = w.x(t.p);
-    t.head.enabled = false;
-    const ConstraintId id = w.add(t);
+    const int p = B.first + k;
+    const ConstraintId id = momentum ? w.add(Homing{.p = p, .goal = w.x(p), .head = {.enabled = false}})
+                                     : w.add(Telekinesis{.p = p, .goal = w.x(p), .head = {.enabled = false}});
     if (k == 0) f.first = id;
   }
   return f;
 }
 
+namespace {
+ConstraintId part_of(const Flight& f, int k) { return {f.first.kind, f.first.index + k}; }
+}  // namespace
+
 void fly_body(World& w, const Flight& f, Pose goal, double duration_s) {
   if (f.body < 0 || !w.valid(f.first)) return;
-  for (int k = 0; k < w.body(f.body).count; ++k)
-    w.fly({kind_of<Telekinesis>(), f.first.index + k}, w.posed(f.body, k, goal), duration_s);
+  if (f.first.kind == kind_of<Telekinesis>()) {
+    for (int k = 0; k < w.body(f.body).count; ++k) w.fly(part_of(f, k), w.posed(f.body, k, goal), duration_s);
+    return;
+  }
+  if (!finite(goal.position) || !finite(goal.angle) || !std::isfinite(duration_s)) return;
+  const std::int64_t k0 = w.substeps_done();
+  const double n = std::round(std::max(duration_s, 0.0) * w.config().step_hz * w.config().substeps);
+  for (int k = 0; k < w.body(f.body).count; ++k) {
+    Homing& h = w.get<Homing>(part_of(f, k));
+    h.goal = w.posed(f.body, k, goal);
+    h.k0 = k0;
+    h.k1 = k0 + static_cast<std::int64_t>(std::min(n, 1e15));
+    w.enable(part_of(f, k), true);
+  }
 }
 
 void land(World& w, const Flight& f) {
   if (f.body < 0 || !w.valid(f.first)) return;
-  for (int k = 0; k < w.body(f.body).count; ++k)
-    w.enable({kind_of<Telekinesis>(), f.first.index + k}, false);
+  for (int k = 0; k < w.body(f.body).count; ++k) w.enable(part_of(f, k), false);
 }
 
 bool flying(const World& w, const Flight& f) {
@@ -103,7 +116,9 @@ bool flying(const World& w, const Flight& f) {
 }
 
 bool arrived(const World& w, const Flight& f) {
-  return flying(w, f) && w.substeps_done() >= w.get<Telekinesis>(f.first).k1;
+  if (!flying(w, f)) return false;
+  const std::int64_t k1 = f.first.kind == kind_of<Homing>() ? w.get<Homing>(f.first).k1 : w.get<Telekinesis>(f.first).k1;
+  return w.substeps_done() >= k1;
 }
 
 ShotVerdict judge_shot(glm::vec2 from, glm::vec2 velocity, glm::vec2 dock, float damping_per_s,

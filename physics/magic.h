@@ -33,11 +33,14 @@ void release_grip(World& w, ConstraintId slot, glm::vec2 velocity);
 glm::vec2 gripped_point(const World& w, ConstraintId slot);
 
 // --- telekinesis for a whole body -------------------------------------------
+// `momentum` false: Telekinesis (an eased path from rest, whatever the body
+// was doing); true: Homing (the flight starts with the body's own velocity
+// and bends into the goal: a thrown body keeps its throw).
 struct Flight {
   int body = -1;
-  ConstraintId first;  // one Telekinesis per particle, consecutive
+  ConstraintId first;  // one Telekinesis (or Homing) per particle, consecutive
 };
-Flight add_flight(World& w, int body);
+Flight add_flight(World& w, int body, bool momentum = false);
 void fly_body(World& w, const Flight& f, Pose goal, double duration_s);
 void land(World& w, const Flight& f);  // stop holding the body
 bool flying(const World& w, const Flight& f);

@@ -30,8 +30,25 @@ void DrawList::flatten(const BladeSnapshot& b, const Style& style, int depth) {
 
 void DrawList::build(const FanSnapshot& fan, const Style& style) {
   all_.clear(), visible_.clear(), rivets_.clear();
-  for (const auto& b : fan.blades) flatten(b, style, 0);
-  if (auto s = BladeShape::from(fan.cover, style.pivot_width_ratio)) all_.push_back({&fan.cover, *s, true, 0});
+  // The snapshot's order (bottom to top) where it names every part once;
+  // otherwise catalogue order with the cover last.
+  const int n = static_cast<int>(fan.blades.size());
+  bool ordered = fan.order.size() == fan.blades.size() + 1;
+  std::vector<bool> seen(fan.blades.size() + 1, false);
+  for (int k : fan.order) {
+    if (k < -1 || k >= n || seen[k + 1]) ordered = false;
+    if (!ordered) break;
+    seen[k + 1] = true;
+  }
+  auto cover = [&] {
+    if (auto s = BladeShape::from(fan.cover, style.pivot_width_ratio)) all_.push_back({&fan.cover, *s, true, 0});
+  };
+  if (ordered) {
+    for (int k : fan.order) k < 0 ? cover() : flatten(fan.blades[k], style, 0);
+  } else {
+    for (const auto& b : fan.blades) flatten(b, style, 0);
+    cover();
+  }
   for (std::size_t i = 0; i < all_.size(); ++i) {
     const DrawItem& it = all_[i];
     if (it.blade->attached && it.depth == 0) note_rivet(rivets_, it.shape);

@@ -1,8 +1,9 @@
 // DrawList: what a frame of the fan draws, in order, shared by the CPU
 // rasteriser and the GPU compositor so both paint the same shapes.
 //
-// Order, bottom to top: blades in snapshot order (blades[0] lowest), each
-// blade's children (recursively) beneath it, the cover last, then the pivot
+// Order, bottom to top: the snapshot's draw order (FanSnapshot::order), or
+// without one blades in catalogue order (blades[0] lowest) and the cover
+// last; each blade's children (recursively) beneath it; then the pivot
 // rivets. A shape wholly under a later one is marked hidden: it changes no
 // visible pixel, but its shadow would darken the shape above.
 #pragma once

@@ -87,7 +87,7 @@ TEST_CASE("binding: a tap on the cover toggles the fan; a tap on a blade blooms 
   CHECK(h.table.snapshot().blades[4].expanded);
 }
 
-TEST_CASE("binding: a double tap on a blade re-orients the fan until it is upright") {
+TEST_CASE("binding: a double tap on a blade re-orients the fan until it lies level") {
   Hand h;
   h.frames(500);
   const glm::vec2 p = h.on_blade(2, 0.9f);
@@ -99,8 +99,8 @@ TEST_CASE("binding: a double tap on a blade re-orients the fan until it is uprig
   }
   h.frames(3000);
   const FanSnapshot s = h.table.snapshot();
-  // Upright on screen: pointing up (-90 degrees), within a few degrees.
-  CHECK(std::abs(s.blades[2].angle_deg - -90.0f) < 5.0f);
+  // Level on screen (its label reads left to right), within a few degrees.
+  CHECK(std::abs(std::sin(s.blades[2].angle_deg * 3.14159265f / 180)) < std::sin(5 * 3.14159265f / 180));
   CHECK_FALSE(s.blades[2].expanded);  // a double tap is not two taps
 }
 

@@ -25,6 +25,10 @@ TEST_CASE("fandeck run: commands on the control socket act on the fan") {
   CHECK(ask(d.sock, "reorient 3") == R"({"ok":true})");
   CHECK_THAT(ask(d.sock, "reorient 99"), Catch::Contains(R"("ok":false)"));
   CHECK_THAT(ask(d.sock, "fly away"), Catch::Contains(R"("ok":false)"));
+  // Scene 0 and back: the reply says which is on; scene 0 has no lock.
+  CHECK(ask(d.sock, "magic off") == R"({"magic":false,"ok":true})");
+  CHECK_THAT(ask(d.sock, "lock on"), Catch::Contains(R"("ok":false)"));
+  CHECK(ask(d.sock, "magic on") == R"({"magic":true,"ok":true})");
   CHECK(ask(d.sock, "close") == R"({"ok":true})");
   CHECK(d.wait_state([](const json& fan) { return fan["open"] == 0.0; }));
 }

@@ -128,6 +128,9 @@ TEST_CASE("control: parse every verb") {
   CHECK(ok("lock on").on);
   CHECK_FALSE(ok("lock off").on);
   CHECK(ok("grid\ton").verb == Verb::grid);
+  CHECK(ok("magic off").verb == Verb::magic);
+  CHECK_FALSE(ok("magic off").on);
+  CHECK(ok("magic on").on);
   CHECK(ok("  reorient   -1 \r").id == -1);
   CHECK(ok("reorient 7").id == 7);
   CHECK(ok("state").verb == Verb::state);
@@ -151,6 +154,8 @@ TEST_CASE("control: parse every verb") {
   CHECK(bad("lock") == "usage: lock on|off");
   CHECK(bad("lock maybe") == "usage: lock on|off");
   CHECK(bad("grid on off") == "usage: grid on|off");
+  CHECK(bad("magic") == "usage: magic on|off");
+  CHECK(bad("magic maybe") == "usage: magic on|off");
   CHECK(bad("reorient x") == "reorient: not a blade id: 'x'");
   CHECK(bad("reorient 99999999999") == "reorient: not a blade id: '99999999999'");
   CHECK(bad("state now") == "usage: state");

@@ -8,63 +8,11 @@
 
 #include "physics/angle.h"
 #include "physics/fan.h"
+#include "tests/physics/fan_table.h"
 
 using namespace fandeck;
+using namespace fandeck::fan_test;
 
-namespace {
-
-float deg(float d) { return d * kPi / 180; }
-float to_deg(float r) { return r * 180 / kPi; }
-constexpr std::int64_t kStep = 1000000 / 120 + 1;  // a little over one step
-
-struct Table {
-  Fan fan;
-  std::int64_t t = 0;
-  explicit Table(FanParams p = {}) : fan(demo_catalogue(), p) {}
-  void run(double seconds) {
-    t += static_cast<std::int64_t>(seconds * 1e6);
-    fan.advance_to(t);
-  }
-  glm::vec2 x(int particle) const { return fan.world().x(particle); }
-  glm::vec2 ring() const { return x(fan.particles({Part::Kind::cover})[0]); }
-  // A point at share `along` of a part, where a finger would touch it.
-  glm::vec2 on(Part part, float along) const {
-    const auto [p, q] = fan.particles(part);
-    return x(p) + along * (x(q) - x(p));
-  }
-  float rel(int i) const {  // blade i from its predecessor (the cover for 0)
-    const Part prev = i == 0 ? Part{Part::Kind::cover} : Part{Part::Kind::blade, i - 1};
-    return wrapped_difference(fan.angle({Part::Kind::blade, i}), fan.angle(prev));
-  }
-  // Drag finger `id` from `from` along `path(u)` for `seconds`, then lift it.
-  template <class Path>
-  float drag(int id, Part part, Path path, double seconds, glm::vec2 release_v = {0, 0}, bool lift = true) {
-    REQUIRE(fan.finger_begin(id, part, path(0.0f), t));
-    float worst = 0;
-    const int n = static_cast<int>(seconds * 120);
-    glm::vec2 last = path(0.0f);
-    for (int k = 1; k <= n; ++k) {
-      t += kStep;
-      const glm::vec2 f = path(static_cast<float>(k) / n);
-      fan.finger_move(id, f, t);  // steps up to t (toward `last`), then aims at f
-      if (k > 6) worst = std::max(worst, glm::length(grip_point(id, part, last) - last));
-      last = f;
-    }
-    if (lift) fan.finger_end(id, path(1.0f), release_v, t);
-    return worst;
-  }
-  // Where the touched point of the part is now (its share along, as touched).
-  glm::vec2 grip_point(int, Part part, glm::vec2 f) const {
-    const auto [p, q] = fan.particles(part);
-    const glm::vec2 a = x(p), d = x(q) - a;
-    const float u = std::clamp(glm::dot(f - a, d) / glm::dot(d, d), 0.0f, 1.0f);
-    return a + u * d;
-  }
-};
-
-glm::vec2 around(glm::vec2 c, float r, float a) { return c + r * unit_at(a); }
-
-}  // namespace
 
 TEST_CASE("fan 0: the default fan is 1 cover, 12 categories x 8 sub-blades, at rest", "[fan]") {
   Table tb;
@@ -92,6 +40,10 @@ TEST_CASE("fan 1: blades rotate about the ring; moving the fan jiggles them, the
   CHECK(to_deg(wrapped_difference(tb.fan.angle({Part::Kind::blade, 5}), a0)) == Approx(4).margin(0.5));
   CHECK(glm::length(tb.x(tb.fan.particles({Part::Kind::blade, 5})[0]) - c) < 1);  // still on the ring
   tb.run(2);
+  std::vector<float> grouped;  // blade 5 leafed 4 degrees on: the user's grouping
+  for (int i = 0; i < 12; ++i) grouped.push_back(to_deg(tb.rel(i)));
+  CHECK(grouped[5] == Approx(16).margin(0.5));
+  CHECK(grouped[6] == Approx(8).margin(0.5));
   // Move the whole fan by its cover, gripped near the rivet, fast: blades lag
   // (jiggle) and settle back.
   const glm::vec2 start = tb.on({Part::Kind::cover}, 0.15f);
@@ -101,26 +53,28 @@ TEST_CASE("fan 1: blades rotate about the ring; moving the fan jiggles them, the
   for (int k = 1; k <= 30; ++k) {
     tb.t += kStep;
     tb.fan.finger_move(2, start + 8.0f * k * out, tb.t);
-    for (int i = 1; i < 12; ++i) jiggle = std::max(jiggle, std::fabs(to_deg(tb.rel(i)) - 12));
+    for (int i = 1; i < 12; ++i) jiggle = std::max(jiggle, std::fabs(to_deg(tb.rel(i)) - grouped[i]));
   }
   for (int k = 0; k < 60; ++k) {  // hold still while the fan catches up
     tb.t += kStep;
     tb.fan.finger_move(2, start + 240.0f * out, tb.t);
-    for (int i = 1; i < 12; ++i) jiggle = std::max(jiggle, std::fabs(to_deg(tb.rel(i)) - 12));
+    for (int i = 1; i < 12; ++i) jiggle = std::max(jiggle, std::fabs(to_deg(tb.rel(i)) - grouped[i]));
   }
   tb.fan.finger_end(2, start + 240.0f * out, {0, 0}, tb.t);
   CHECK(jiggle > 0.5f);
   tb.run(3);
-  for (int i = 1; i < 12; ++i) CHECK(to_deg(tb.rel(i)) == Approx(12).margin(0.3));
+  for (int i = 1; i < 12; ++i) CHECK(to_deg(tb.rel(i)) == Approx(grouped[i]).margin(0.3));  // kept
   CHECK(glm::length(tb.ring() - c) > 150);
   // Sub-blades hinge on their blade and bloom about it alike.
   tb.fan.tap({Part::Kind::blade, 2}, tb.t);
   tb.run(1.5);
   const Part blade2{Part::Kind::blade, 2};
   const float sub0 = wrapped_difference(tb.fan.angle({Part::Kind::sub_blade, 2, 0}), tb.fan.angle(blade2));
-  CHECK(to_deg(sub0) == Approx(8).margin(0.5));
+  CHECK(to_deg(sub0) == Approx(tb.fan.params().sub_open_deg).margin(0.5));
+  // Hinged where a folded sub-blade's tip meets its blade's tip.
+  const FanParams& p = tb.fan.params();
   const auto hinge = tb.fan.particles({Part::Kind::sub_blade, 2, 3})[0];
-  CHECK(glm::length(tb.x(hinge) - tb.on(blade2, 0.55f)) < 0.5f);
+  CHECK(glm::length(tb.x(hinge) - tb.on(blade2, (p.blade_length - p.sub_length - 2) / p.blade_length)) < 0.5f);
 }
 
 TEST_CASE("fan 2: a blade never passes its neighbours, the last never passes the first", "[fan]") {
@@ -156,8 +110,11 @@ TEST_CASE("fan 2: a blade never passes its neighbours, the last never passes the
     tb.fan.finger_move(1, around(c, 270, a0 + deg(0.75f) * k), tb.t);
     float span = 0;
     for (int i = 0; i < 12; ++i) {
-      REQUIRE(tb.rel(i) >= deg(-0.5f));
-      span += tb.rel(i);
+      // The first blade may be over half a turn from the cover (the others
+      // are ahead of it): its gap is measured the whole way round.
+      const float gap = i == 0 && tb.rel(0) < deg(-0.5f) ? tb.rel(0) + kTwoPi : tb.rel(i);
+      REQUIRE(gap >= deg(-0.5f));
+      span += gap;
     }
     span_max = std::max(span_max, span);
   }
@@ -252,24 +209,32 @@ TEST_CASE("fan 6: detach by pulling while holding the cover; re-attach near the 
   CHECK_FALSE(tb.fan.attached(6));
   CHECK_FALSE(tb.fan.snapshot().blades[6].attached);
   CHECK(glm::length(tb.ring() - ring_before) > 0.2f);  // the fan flinched
-  // It moves freely: carry it far away.
-  const glm::vec2 held = g + 400.0f * out;
+  // It moves freely: carry it far away (on the screen).
+  const glm::vec2 held = g + 400.0f * out, far{1000, 300};
   for (int k = 1; k <= 40; ++k) {
     tb.t += kStep;
-    tb.fan.finger_move(1, held + glm::vec2{5.0f * k, 0}, tb.t);
+    tb.fan.finger_move(1, held + (far - held) * (k / 40.0f), tb.t);
   }
   CHECK(glm::length(tb.x(tb.fan.particles(six)[0]) - c) > 300);
-  // Brought back near the ring and let go: it docks into its slot.
-  glm::vec2 finger = held + glm::vec2{200, 0};
-  for (int k = 1; k <= 90; ++k) {
+  // Let go there, it stays; taken again by its rivet end and brought near
+  // the ring, it slots in while the finger is still down.
+  tb.fan.finger_end(1, far, {0, 0}, tb.t);
+  tb.run(0.5);
+  REQUIRE_FALSE(tb.fan.attached(6));
+  const glm::vec2 grip = tb.on(six, 0.1f);
+  REQUIRE(tb.fan.hit_test(grip) == six);
+  REQUIRE(tb.fan.finger_begin(2, six, grip, tb.t));
+  bool during = false;
+  for (int k = 1; k <= 150 && !during; ++k) {  // over 0.75 s, then held there
     tb.t += kStep;
-    finger += 0.06f * (c - tb.x(tb.fan.particles(six)[0]));
-    tb.fan.finger_move(1, finger, tb.t);
+    tb.fan.finger_move(2, grip + (c + glm::vec2{0, -30} - grip) * (std::min(k, 90) / 90.0f), tb.t);
+    during = tb.fan.attached(6);
   }
-  INFO("hinge off the ring by " << glm::length(tb.x(tb.fan.particles(six)[0]) - c));
-  tb.fan.finger_end(1, finger, {0, 0}, tb.t);
+  CHECK(during);
   tb.run(0.6);
+  tb.fan.finger_end(2, c, {0, 0}, tb.t);
   CHECK(tb.fan.attached(6));
+  CHECK(glm::length(tb.x(tb.fan.particles(six)[0]) - tb.ring()) < 1);
   CHECK(tb.rel(6) > deg(2));
   CHECK(tb.rel(7) > deg(2));
   // Lucky shot: detach, carry off, flick toward the fan inside the cone, at any aim in it.
@@ -356,7 +321,7 @@ TEST_CASE("fan 7: two fingers lock the fan into one unit; a weak lock jiggles an
   CHECK_FALSE(tb.fan.locked());
 }
 
-TEST_CASE("fan 8: re-orient turns the fan as a unit until the blade is upright", "[fan]") {
+TEST_CASE("fan 8: re-orient turns the fan as a unit until the blade lies level, label reading", "[fan]") {
   auto overshoot = [](float strength) {
     FanParams p;
     p.reorient_strength = strength;
@@ -364,50 +329,81 @@ TEST_CASE("fan 8: re-orient turns the fan as a unit until the blade is upright",
     Table tb(p);
     std::vector<float> before;
     for (int i = 0; i < 12; ++i) before.push_back(tb.rel(i));
+    // Blade 2 points up and to the left (-134 degrees): it turns on to point
+    // left (180 degrees), where its label, drawn never upside down, reads
+    // left to right.
     REQUIRE(tb.fan.reorient(2, tb.t));
+    auto error = [&] { return to_deg(wrapped_difference(tb.fan.angle({Part::Kind::blade, 2}), kPi)); };
+    CHECK(error() == Approx(46).margin(1));
     float over = 0;
     for (int k = 0; k < 360; ++k) {
       tb.run(1.0 / 120);
-      const float a = to_deg(wrapped_difference(tb.fan.angle({Part::Kind::blade, 2}), deg(-90)));
-      over = std::max(over, a);  // blade 2 starts counter-clockwise of upright: overshoot is > 0
+      over = std::max(over, -error());  // it comes down from +46: past 0 is overshoot
     }
-    CHECK(to_deg(wrapped_difference(tb.fan.angle({Part::Kind::blade, 2}), deg(-90))) == Approx(0).margin(1.5));
+    CHECK(error() == Approx(0).margin(1.5));
     for (int i = 0; i < 12; ++i) CHECK(to_deg(wrapped_difference(tb.rel(i), before[i])) == Approx(0).margin(1.5));
     return over;
   };
   const float bouncy = overshoot(0.3f), stiff = overshoot(0.95f);
-  CHECK(bouncy > stiff + 1);
+  INFO("overshoot weak " << bouncy << " strong " << stiff << " degrees");
+  CHECK(bouncy > 2);
+  CHECK(stiff < 0.5f);
 }
 
-TEST_CASE("fan 9: grid: blades fly into cells in time, re-flow on resize, and fly back", "[fan]") {
+namespace {
+// Every blade wholly on the screen, in its own place, and where it lies.
+void check_grid(Table& tb, float w, float h, bool level) {
+  const FanParams& p = tb.fan.params();
+  glm::vec2 lo{1e9f, 1e9f}, hi{-1e9f, -1e9f};
+  for (int i = 0; i < 12; ++i) {
+    const auto [pv, tp] = tb.fan.particles({Part::Kind::blade, i});
+    for (glm::vec2 e : {tb.x(pv), tb.x(tp)}) {
+      CHECK(e.x >= 0.5f * p.blade_width - 0.5f);
+      CHECK(e.x <= w - 0.5f * p.blade_width + 0.5f);
+      CHECK(e.y >= 0.5f * p.blade_width - 0.5f);
+      CHECK(e.y <= h - 0.5f * p.blade_width + 0.5f);
+      lo = glm::min(lo, e), hi = glm::max(hi, e);
+    }
+    CHECK(to_deg(tb.fan.angle({Part::Kind::blade, i})) == Approx(level ? 0 : -90).margin(1));
+    for (int k = 0; k < i; ++k)  // no two in one cell
+      CHECK(glm::length(tb.x(pv) - tb.x(tb.fan.particles({Part::Kind::blade, k})[0])) > 0.9f * p.blade_width);
+  }
+  CHECK(0.5f * (lo.x + hi.x) == Approx(0.5f * w).margin(2));  // centred
+  CHECK(0.5f * (lo.y + hi.y) == Approx(0.5f * h).margin(2));
+  CHECK(hi.y - lo.y > 0.6f * h);  // and filling it
+}
+}  // namespace
+
+TEST_CASE("fan 9: grid: blades fly into cells filling the screen, re-flow on resize, and fly back", "[fan]") {
   Table tb;
   tb.fan.resize(1280, 800, tb.t);
+  // A grouping to come back to.
+  const glm::vec2 c = tb.ring();
+  const float a5 = tb.fan.angle({Part::Kind::blade, 5});
+  tb.drag(1, {Part::Kind::blade, 5}, [&](float u) { return around(c, 270, a5 + deg(4) * u); }, 0.25);
+  tb.run(1);
+  std::vector<float> grouped;
+  for (int i = 0; i < 12; ++i) grouped.push_back(tb.rel(i));
+  const float cover0 = tb.fan.angle({Part::Kind::cover});
   REQUIRE(tb.fan.set_grid(true, tb.t));
-  const FanParams& p = tb.fan.params();
-  const float cw = p.blade_width + p.grid_gap;
-  for (double wait : {0.6 + 1.0 / 120, 1.0}) {  // arrived by the deadline; then held
-    tb.run(wait);
-    for (int i = 0; i < 12; ++i) {
-      const auto [pv, tp] = tb.fan.particles({Part::Kind::blade, i});
-      CHECK(tb.x(pv).x == Approx(p.grid_gap + 0.5f * p.blade_width + i * cw).margin(1.5));
-      CHECK(tb.x(pv).y == Approx(p.grid_gap + p.blade_length).margin(1.5));
-      CHECK(tb.x(tp).y < tb.x(pv).y - 290);  // upright
-    }
-  }
+  tb.run(2.5);
   CHECK(tb.fan.snapshot().grid);
-  tb.fan.resize(400, 900, tb.t);  // 5 columns
-  tb.run(1.5);
-  const auto pv7 = tb.fan.particles({Part::Kind::blade, 7})[0];
-  CHECK(tb.x(pv7).x == Approx(p.grid_gap + 0.5f * p.blade_width + 2 * cw).margin(1));
-  CHECK(tb.x(pv7).y == Approx(2 * p.grid_gap + 2 * p.blade_length).margin(1));
+  CHECK(to_deg(wrapped_difference(tb.fan.angle({Part::Kind::cover}), cover0)) == Approx(0).margin(0.5));
+  check_grid(tb, 1280, 800, true);  // level: labels read left to right
+  tb.fan.resize(400, 900, tb.t);  // narrow: one column
+  tb.run(2.5);
+  check_grid(tb, 400, 900, true);
   REQUIRE(tb.fan.set_grid(false, tb.t));
-  tb.run(0.6 + 2.0 / 120);
+  tb.run(tb.fan.params().grid_s + 0.1);  // arrived, and the rivets' hinges have them
   for (int i = 0; i < 12; ++i) {
     CHECK(tb.fan.attached(i));
     CHECK(glm::length(tb.x(tb.fan.particles({Part::Kind::blade, i})[0]) - tb.ring()) < 1);
   }
   tb.run(2);
-  for (int i = 1; i < 12; ++i) CHECK(to_deg(tb.rel(i)) == Approx(12).margin(0.5));
+  for (int i = 0; i < 12; ++i) {
+    INFO("blade " << i);
+    CHECK(to_deg(tb.rel(i)) == Approx(to_deg(grouped[i])).margin(0.5));  // as they were
+  }
 }
 
 TEST_CASE("fan 10: scene 0 has natural constraints only", "[fan]") {
@@ -485,4 +481,23 @@ TEST_CASE("fan: bad input never crashes or poisons the fan", "[fan][safety]") {
   tb.fan.advance_to(std::int64_t(1) << 62);    // absurd: skipped, not spun
   CHECK(tb.fan.world().all_finite());
   CHECK(tb.fan.hit_test({nan, nan}).kind == Part::Kind::none);
+}
+
+TEST_CASE("fan 11: magic switched off at run time: blades pass each other, taps do nothing", "[fan]") {
+  Table tb;
+  REQUIRE(tb.fan.set_magic(false, tb.t));
+  CHECK_FALSE(tb.fan.magic());
+  CHECK_FALSE(tb.fan.set_lock(true, tb.t));
+  tb.fan.tap({Part::Kind::cover}, tb.t);  // no spring-loaded close
+  tb.run(1);
+  CHECK(tb.fan.open() == 1);
+  // Leaf blade 5 through blade 6: nothing stops it.
+  const glm::vec2 c = tb.ring();
+  const float a5 = tb.fan.angle({Part::Kind::blade, 5});
+  tb.drag(1, {Part::Kind::blade, 5}, [&](float u) { return around(c, 270, a5 + deg(20) * u); }, 1.0);
+  tb.run(1);
+  CHECK(tb.rel(6) < deg(-2));  // blade 6 is now behind blade 5
+  REQUIRE(tb.fan.set_magic(true, tb.t));
+  CHECK(tb.fan.magic());
+  CHECK(tb.fan.set_lock(true, tb.t));
 }

@@ -51,7 +51,7 @@ TEST_CASE("the fan falls fully asleep after a leaf, close, open, detach, grid an
   Table tb;
   CHECK(tb.until_asleep() < 3);  // a fresh fan settles into its layout
   tb.leaf(5, 25);
-  CHECK(tb.until_asleep() < 3);
+  CHECK(tb.until_asleep() < 4);  // the grouping springs settle the pushed neighbours
   tb.fan.tap({Part::Kind::cover}, tb.t);  // close
   CHECK(tb.until_asleep() < 3);
   tb.fan.tap({Part::Kind::cover}, tb.t);  // open
@@ -62,7 +62,7 @@ TEST_CASE("the fan falls fully asleep after a leaf, close, open, detach, grid an
   tb.fan.set_grid(true, tb.t);
   CHECK(tb.until_asleep() < 3);
   tb.fan.set_grid(false, tb.t);
-  CHECK(tb.until_asleep() < 3);
+  CHECK(tb.until_asleep() < 5);  // flown home with momentum, then seated by the hinges
   CHECK(tb.fan.at_rest());
   // Asleep means still: no creep, bit for bit, however long it is left.
   const std::uint64_t still = tb.fan.world().hash();

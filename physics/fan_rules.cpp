@@ -1,0 +1,159 @@
+// Fan: the conditions of the constraint table, and the links between
+// neighbours that attach and detach change (who follows whom, what is kept).
+#include <algorithm>
+
+#include <glm/geometric.hpp>
+
+#include "physics/angle.h"
+#include "physics/fan.h"
+
+namespace fandeck {
+
+namespace {
+float rad(float deg) { return deg * kPi / 180; }
+}  // namespace
+
+int Fan::cover_fingers() const {
+  auto on = [](const Finger& f) { return f.id >= 0 && f.part.kind == Part::Kind::cover; };
+  return static_cast<int>(std::count_if(fingers_.begin(), fingers_.end(), on));
+}
+
+int Fan::blade_fingers() const {
+  auto on = [](const Finger& f) { return f.id >= 0 && f.part.kind != Part::Kind::cover; };
+  return static_cast<int>(std::count_if(fingers_.begin(), fingers_.end(), on));
+}
+
+// The open-state spacing acts while the fan opens or closes, or rests closed
+// (the paper's OpenState < 1); open and at rest, blades go where they are put.
+bool Fan::spacing() const {
+  return open() < 0.999f || world_.get<ScalarGoal>(open_goal_).goal < 0.5f;
+}
+
+bool Fan::holds(Rule r, int i) const {
+  auto blooming = [&] {
+    return world_.scalar(blades_[i].bloom) < 0.999f || world_.get<ScalarGoal>(blades_[i].bloom_goal).goal < 0.5f;
+  };
+  switch (r) {
+    case Rule::ordered: return magic_ && (i < 0 || seated(i));
+    case Rule::spacing: return magic_ && seated(i) && spacing();
+    case Rule::grouped:
+      return magic_ && seated(i) && blades_[i].pred >= 0 && !spacing() && !locked() && !grid_ && blade_fingers() == 0;
+    case Rule::locked: return locked() && seated(i);
+    case Rule::turning: return reorient_ >= 0 && (i < 0 || seated(i));
+    case Rule::loose: return !seated(i) && !blades_[i].docking;  // a flight home may leave the screen
+    case Rule::grid: return grid_;
+    case Rule::blooming: return magic_ && blooming();
+    case Rule::anchored: return cover_fingers() == 0 && reorient_ < 0;
+  }
+  return false;
+}
+
+int Fan::rule(Rule r, int i) {
+  return world_.add_condition([this, r, i](const World&) { return holds(r, i); });
+}
+
+// Ordering and grouping link each attached blade to the previous attached
+// one (the cover for the first); the spacing measures from the cover, by
+// rank. While a finger holds the cover, the first pair also pushes the open
+// state, so turning the cover opens or closes the fan.
+void Fan::relink() {
+  int p = ring_, q = cover_tip_, rank = 0, pred = -1;
+  const bool pushing = magic_ && cover_fingers() > 0;
+  for (int i = 0; i < blade_count(); ++i) {
+    Blade& b = blades_[i];
+    if (!seated(i)) continue;
+    for (ConstraintId id : {b.gap_min, b.gap_max, b.group}) {
+      AngleRange& o = world_.get<AngleRange>(id);
+      o.r0 = p, o.r1 = q, o.push_scalar = pushing && rank == 0 && id != b.group;
+    }
+    // From the cover the first blade may go nearly all the way round (the
+    // span stops it); between blades a gap stays under half a turn (by the
+    // minimum gap, as from the cover), where "in order" still means something.
+    world_.get<AngleRange>(b.gap_min).hi = (rank == 0 ? kTwoPi : kPi) - rad(params_.min_deg);
+    AngleRange& s = world_.get<AngleRange>(b.spread);
+    s.lo_per_scalar = s.hi_per_scalar = rad(params_.open_deg) * static_cast<float>(rank + 1);
+    s.push_scalar = pushing && rank == 0;
+    b.pred = pred;
+    p = b.pivot, q = b.tip, pred = i, ++rank;
+  }
+  // From the cover, blade k of n keeps room for the k before it and the
+  // n - k after: the gap it may not cross is n + 1 minimum gaps wide.
+  for (int i = blade_count() - 1, after = 1; i >= 0; --i) {
+    if (!seated(i)) continue;
+    AngleRange& s = world_.get<AngleRange>(blades_[i].span);
+    s.hi = kTwoPi - rad(params_.min_deg) * static_cast<float>(after++);
+    s.lo_per_scalar = rad(params_.min_deg) * static_cast<float>(rank - after + 2);
+  }
+}
+
+// Grouping: each blade keeps its gap from its neighbour, as it is now (the
+// user's configuration), or evenly spaced (the fan is opening).
+void Fan::capture_group(bool even) {
+  for (int i = 0; i < blade_count(); ++i) {
+    const Blade& b = blades_[i];
+    if (!seated(i) || b.pred < 0) continue;
+    const float gap = wrapped_difference(angle({Part::Kind::blade, i}), angle({Part::Kind::blade, b.pred}));
+    aim(b.group, even ? rad(params_.open_deg) : std::max(gap, rad(params_.min_deg)));
+  }
+}
+
+void Fan::capture_lock() {
+  const float cover = angle({Part::Kind::cover});
+  for (int i = 0; i < blade_count(); ++i)
+    aim(blades_[i].lock, wrapped_difference(angle({Part::Kind::blade, i}), cover));
+}
+
+void Fan::aim(ConstraintId id, float angle) {  // an angle spring's goal
+  AngleRange& r = world_.get<AngleRange>(id);
+  r.lo = r.hi = angle;
+}
+
+// A hinge tears only where a finger pulls its blade while another holds the
+// cover (scene 4); never in scene 0 or the grid.
+void Fan::arm_breaks() {
+  const bool cover = magic_ && !grid_ && cover_fingers() > 0;
+  for (int i = 0; i < blade_count(); ++i) {
+    auto pulls = [i](const Finger& f) { return f.id >= 0 && f.part == Part{Part::Kind::blade, i}; };
+    const bool pulled = cover && std::any_of(fingers_.begin(), fingers_.end(), pulls);
+    Hinge& h = world_.get<Hinge>(blades_[i].hinge);
+    if (h.break_px != (pulled ? params_.detach_px : 0.0f)) h.break_px = pulled ? params_.detach_px : 0.0f;
+  }
+}
+
+void Fan::seat(int i, bool on) {
+  Blade& b = blades_[i];
+  world_.enable(b.hinge, on);
+  b.was_seated = on;
+  arm_breaks();
+}
+
+// The hinge broke: the blade is free under the finger, and the fan flinches
+// toward the tear.
+void Fan::torn(int i) {
+  Blade& b = blades_[i];
+  b.was_seated = b.strayed = false;
+  for (Finger& f : fingers_)
+    if (f.id >= 0 && f.part == Part{Part::Kind::blade, i}) {
+      world_.set_inverse_mass(b.tip, params_.blade_inverse_mass);
+      world_.get<Grab>(f.grip).hinged = false;
+    }
+  const glm::vec2 d = world_.x(b.pivot) - world_.x(ring_);
+  if (glm::length(d) > 0)
+    world_.set_body_velocity(cover_body_, world_.velocity(ring_) + params_.jerk_px_s * glm::normalize(d));
+  relink();
+  capture_group(false);
+}
+
+// Scene 0 or magic: the grip's strength, the cover's weight and the
+// breaking hinges follow; every other constraint reads magic as a condition.
+void Fan::apply_magic() {
+  const Stiffness g = magic_ ? grip_strength() : Stiffness::spring(6, 0.7f);
+  for (Finger& f : fingers_) world_.set_stiffness(f.grip, g);
+  world_.set_inverse_mass(ring_, magic_ ? params_.ring_inverse_mass : params_.blade_inverse_mass);
+  world_.set_inverse_mass(cover_tip_, magic_ ? params_.cover_inverse_mass : params_.blade_inverse_mass);
+  relink();
+  arm_breaks();
+  capture_group(false);
+}
+
+}  // namespace fandeck
