@@ -146,8 +146,12 @@ void Fan::declare() {
   relink();
 }
 
-// A blade's springs: its open-state slot from the cover (while the fan opens
-// or closes) and its grouping gap from its neighbour (open, at rest).
+// A blade's springs: its even slot from the cover (while the fan opens or
+// closes) and its grouping goal, the angle it was left at (open): the
+// rivet's friction, so turning the cover alone still opens and closes the
+// fan, and a fan pulled along keeps its blades' angles. Goals are set where
+// the blades were left, in order: nothing for the ordering to fight. No goal
+// measures from a neighbour: no chain of springs whose slow modes creep.
 void Fan::declare_blade(int i) {
   const FanParams& P = params_;
   Blade& b = blades_[i];
@@ -155,7 +159,7 @@ void Fan::declare_blade(int i) {
   AngleRange slot = range(b.pivot, b.tip, 0, 0, open_, 0, 0);
   slot.r0 = ring_, slot.r1 = cover_tip_;
   b.spread = world_.add(slot, spread, rule(Rule::spacing, i));
-  b.group = world_.add(range(b.pivot, b.tip, rad(P.open_deg), rad(P.open_deg)), spread, rule(Rule::grouped, i));
+  b.group = world_.add(range(b.pivot, b.tip, 0, 0), spread, rule(Rule::grouped, i));
 }
 
 // Sub-blades: hinged on their blade, spaced by the bloom while it blooms or folds.
@@ -238,13 +242,13 @@ void Fan::let_go(Finger& f, glm::vec2 v) {
   f.id = -1;
   arm_breaks();
   if (part.kind == Part::Kind::cover && cover_fingers() == 0) after_cover_release();
-  if (part.kind != Part::Kind::cover && blade_fingers() == 0) capture_group(false);  // the new grouping
+  if (part.kind != Part::Kind::cover) capture_group(false);  // the new grouping
 }
 
 void Fan::after_cover_release() {
   world_.get<ScalarGoal>(open_goal_).goal = open() >= 0.5f ? 1.0f : 0.0f;  // drift the rest of the way
   for (int k = 0; k < 2; ++k) world_.get<PointGoal>(anchor_[k]).goal = world_.x(ring_ + k);
-  if (spacing()) capture_group(true);  // the spacing springs will even the blades out
+  capture_group(spacing());  // evenly, where the spacing will put them; else where they are
   relink();
   arm_breaks();
 }
@@ -296,9 +300,12 @@ bool Fan::set_lock(bool on, std::int64_t t_us) {
 bool Fan::reorient(int i, std::int64_t t_us) {
   advance_to(t_us);
   if (i < 0) {
-    if (reorient_ >= 0)
-      for (int k = 0; k < 2; ++k) world_.get<PointGoal>(anchor_[k]).goal = world_.x(ring_ + k);
+    const bool was = reorient_ >= 0;
     reorient_ = -1;
+    if (was) {  // the fan stays as turned
+      for (int k = 0; k < 2; ++k) world_.get<PointGoal>(anchor_[k]).goal = world_.x(ring_ + k);
+      capture_group(false);
+    }
     return true;
   }
   if (!magic_ || grid_ || i >= blade_count() || !seated(i)) return false;

@@ -116,7 +116,7 @@ class Fan {
   // The conditions of the constraint table (fan.cpp), per blade where it matters.
   enum class Rule : std::uint8_t { ordered, spacing, grouped, locked, turning, loose, grid, blooming, anchored };
   struct Blade {
-    int body = -1, pivot = -1, tip = -1, bloom = -1, pred = -1;  // bloom: scalar; pred: attached predecessor
+    int body = -1, pivot = -1, tip = -1, bloom = -1;  // bloom: scalar
     ConstraintId hinge, gap_min, gap_max, span, spread, group, lock, turn, hold[2], edge[2], bloom_goal;
     Flight flight;
     std::vector<Flight> sub_flight;  // folded along, so they bring no swing of their own
@@ -153,7 +153,7 @@ class Fan {
   Pose cell(int b) const;
   Finger* finger(int id);
   int cover_fingers() const;
-  int blade_fingers() const;
+  bool held(int blade) const;  // a finger on the blade itself
 
   Catalogue cat_;
   FanParams params_;

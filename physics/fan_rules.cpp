@@ -1,6 +1,8 @@
 // Fan: the conditions of the constraint table, and the links between
 // neighbours that attach and detach change (who follows whom, what is kept).
 #include <algorithm>
+#include <utility>
+#include <vector>
 
 #include <glm/geometric.hpp>
 
@@ -18,9 +20,9 @@ int Fan::cover_fingers() const {
   return static_cast<int>(std::count_if(fingers_.begin(), fingers_.end(), on));
 }
 
-int Fan::blade_fingers() const {
-  auto on = [](const Finger& f) { return f.id >= 0 && f.part.kind != Part::Kind::cover; };
-  return static_cast<int>(std::count_if(fingers_.begin(), fingers_.end(), on));
+bool Fan::held(int i) const {
+  auto on = [i](const Finger& f) { return f.id >= 0 && f.part == Part{Part::Kind::blade, i}; };
+  return std::any_of(fingers_.begin(), fingers_.end(), on);
 }
 
 // The open-state spacing acts while the fan opens or closes, or rests closed
@@ -37,7 +39,7 @@ bool Fan::holds(Rule r, int i) const {
     case Rule::ordered: return magic_ && (i < 0 || seated(i));
     case Rule::spacing: return magic_ && seated(i) && spacing();
     case Rule::grouped:
-      return magic_ && seated(i) && blades_[i].pred >= 0 && !spacing() && !locked() && !grid_ && blade_fingers() == 0;
+      return magic_ && seated(i) && !spacing() && !locked() && !grid_ && reorient_ < 0 && !held(i);
     case Rule::locked: return locked() && seated(i);
     case Rule::turning: return reorient_ >= 0 && (i < 0 || seated(i));
     case Rule::loose: return !seated(i) && !blades_[i].docking;  // a flight home may leave the screen
@@ -52,19 +54,19 @@ int Fan::rule(Rule r, int i) {
   return world_.add_condition([this, r, i](const World&) { return holds(r, i); });
 }
 
-// Ordering and grouping link each attached blade to the previous attached
-// one (the cover for the first); the spacing measures from the cover, by
+// Ordering links each attached blade to the previous attached one (the
+// cover for the first); the spacing measures from the cover, by
 // rank. While a finger holds the cover, the first pair also pushes the open
 // state, so turning the cover opens or closes the fan.
 void Fan::relink() {
-  int p = ring_, q = cover_tip_, rank = 0, pred = -1;
+  int p = ring_, q = cover_tip_, rank = 0;
   const bool pushing = magic_ && cover_fingers() > 0;
   for (int i = 0; i < blade_count(); ++i) {
     Blade& b = blades_[i];
     if (!seated(i)) continue;
-    for (ConstraintId id : {b.gap_min, b.gap_max, b.group}) {
+    for (ConstraintId id : {b.gap_min, b.gap_max}) {
       AngleRange& o = world_.get<AngleRange>(id);
-      o.r0 = p, o.r1 = q, o.push_scalar = pushing && rank == 0 && id != b.group;
+      o.r0 = p, o.r1 = q, o.push_scalar = pushing && rank == 0;
     }
     // From the cover the first blade may go nearly all the way round (the
     // span stops it); between blades a gap stays under half a turn (by the
@@ -73,8 +75,7 @@ void Fan::relink() {
     AngleRange& s = world_.get<AngleRange>(b.spread);
     s.lo_per_scalar = s.hi_per_scalar = rad(params_.open_deg) * static_cast<float>(rank + 1);
     s.push_scalar = pushing && rank == 0;
-    b.pred = pred;
-    p = b.pivot, q = b.tip, pred = i, ++rank;
+    p = b.pivot, q = b.tip, ++rank;
   }
   // From the cover, blade k of n keeps room for the k before it and the
   // n - k after: the gap it may not cross is n + 1 minimum gaps wide.
@@ -86,14 +87,34 @@ void Fan::relink() {
   }
 }
 
-// Grouping: each blade keeps its gap from its neighbour, as it is now (the
-// user's configuration), or evenly spaced (the fan is opening).
+// Grouping: each attached blade's goal is the angle it is at now (the
+// user's configuration) or its even slot from the cover (the fan is
+// opening). The goals are made to keep the order and the minimum gap from
+// the cover round (a blade pressed within the gap's slop is aimed just
+// outside it), so at the goals the ordering has nothing to correct and the
+// fan can sleep.
 void Fan::capture_group(bool even) {
+  const float gap = rad(params_.min_deg), cover = angle({Part::Kind::cover});
+  std::vector<std::pair<int, float>> goals;  // attached blades in order, from the cover
   for (int i = 0; i < blade_count(); ++i) {
-    const Blade& b = blades_[i];
-    if (!seated(i) || b.pred < 0) continue;
-    const float gap = wrapped_difference(angle({Part::Kind::blade, i}), angle({Part::Kind::blade, b.pred}));
-    aim(b.group, even ? rad(params_.open_deg) : std::max(gap, rad(params_.min_deg)));
+    if (!seated(i)) continue;
+    float a = wrapped_difference(angle({Part::Kind::blade, i}), cover);
+    if (even) a = rad(params_.open_deg) * static_cast<float>(goals.size() + 1);
+    goals.emplace_back(i, a < 0 ? a + kTwoPi : a);
+  }
+  const int n = static_cast<int>(goals.size());
+  float prev = 0;
+  for (int k = 0; k < n; ++k) {  // room from the cover and from the one before...
+    float& a = goals[k].second;
+    a = std::max(a, prev + gap);
+    prev = a;
+  }
+  float next = kTwoPi;
+  for (int k = n - 1; k >= 0; --k) {  // ...and for the ones after, back round to the cover
+    float& a = goals[k].second;
+    a = std::min(a, next - gap);
+    next = a;
+    aim(blades_[goals[k].first].group, cover + a);
   }
 }
 

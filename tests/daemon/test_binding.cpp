@@ -1,5 +1,7 @@
 // The gesture binding, one gesture at a time, with a virtual panel whose
 // units are screen pixels (so a finger's position is exact).
+#include <linux/input.h>
+
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <map>
@@ -8,6 +10,7 @@
 
 #include "daemon/config.h"
 #include "daemon/mt_decoder.h"
+#include "daemon/recording.h"
 #include "daemon/settings.h"
 #include "daemon/table.h"
 #include "tests/tools/touch_panel.h"
@@ -143,4 +146,32 @@ TEST_CASE("binding: two fingers held on the cover lock the fan and move it as on
   h.fingers.clear();
   h.frames(300);
   CHECK_FALSE(h.table.snapshot().locked);
+}
+
+// What the mocked-device tests (tests/umock) do when a touchscreen is
+// unplugged mid-drag, without umockdev: a real drag on the cover, cut after
+// 60 frames by the decoder's cancel-all, and the fan must come to rest.
+TEST_CASE("binding: a real drag on the cover cut off mid-way by a cancel leaves the fan at rest") {
+  Recording rec = read_recording(std::string(FANDECK_TRACES) + "/evemu-devices_atmel-maxtouch_1finger-drag-up-down.evemu");
+  MtDecoder decoder(rec.device);
+  std::vector<TouchFrame> frames;
+  int reports = 0;
+  for (const RawEvent& ev : rec.events) {
+    if (auto f = decoder.feed(ev)) frames.push_back(*f);
+    if (ev.type == EV_SYN && ev.code == SYN_REPORT && ++reports == 60) break;
+  }
+  REQUIRE(!frames.empty());
+  TableOptions o;  // the first touch lands on the middle of the cover
+  const FanSnapshot fan = Table(o).snapshot();
+  const glm::vec2 mid = (fan.cover.pivot + fan.cover.tip) * 0.5f;
+  const Contact& first = frames.front().contacts[0];
+  o.calibration = {1, 0, mid.x / o.width - first.nx, 0, 1, mid.y / o.height - first.ny};
+  Table table(o);
+  for (const TouchFrame& f : frames) table.feed(f);
+  REQUIRE_FALSE(table.fan().at_rest());  // the finger holds the fan
+  auto cancel = decoder.cancel_all(frames.back().t_us + 8000);
+  REQUIRE(cancel);
+  table.feed(*cancel);
+  table.advance_to(cancel->t_us + 10'000'000);
+  CHECK(table.fan().at_rest());
 }

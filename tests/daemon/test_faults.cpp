@@ -127,10 +127,15 @@ TEST_CASE("event times that jump back or hours forward: the fan stays whole and 
   CHECK(table.now_us() == later + 5'000'000);
   // A drag after all that is still a drag.
   seen.clear();
+  // On the blade that was dragged, where it stays (leafed blades stay put).
+  const BladeSnapshot& b = table.snapshot().blades[6];
+  const glm::vec2 on = b.pivot + 0.8f * (b.tip - b.pivot);
+  REQUIRE(table.fan().hit_test(on).kind == Part::Kind::blade);
+  const double x = on.x / 1920, y = on.y / 1080;
   std::int64_t t2 = later + 6'000'000;
-  table.feed(TouchFrame{t2, {finger(2, ContactState::down, 0.5, 0.5)}});
-  for (int k = 1; k <= 10; ++k) table.feed(TouchFrame{t2 += 8000, {finger(2, ContactState::move, 0.5 + k * 0.006, 0.5)}});
-  table.feed(TouchFrame{t2 += 8000, {finger(2, ContactState::up, 0.56, 0.5)}});
+  table.feed(TouchFrame{t2, {finger(2, ContactState::down, x, y)}});
+  for (int k = 1; k <= 10; ++k) table.feed(TouchFrame{t2 += 8000, {finger(2, ContactState::move, x + k * 0.006, y)}});
+  table.feed(TouchFrame{t2 += 8000, {finger(2, ContactState::up, x + 0.06, y)}});
   table.advance_to(t2 + 1'000'000);
   CHECK(std::count(seen.begin(), seen.end(), GestureType::drag_begin) == 1);
   CHECK(std::count(seen.begin(), seen.end(), GestureType::drag_end) == 1);

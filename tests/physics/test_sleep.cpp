@@ -108,3 +108,33 @@ TEST_CASE("waking is exact: an asleep fan stepped is bit-identical to one whose 
   CHECK(stepped == skipped);
   CHECK(long_idle == skipped);
 }
+
+namespace {
+// The fastest particle, px/s: what a creep that never sleeps would show.
+float fastest(const Fan& fan) {
+  float v = 0;
+  for (int i = 0; i < fan.world().particle_count(); ++i) v = std::max(v, glm::length(fan.world().velocity(i)));
+  return v;
+}
+}  // namespace
+
+// A touch lost mid-drag (a touchscreen unplugged) ends with no velocity
+// wherever the finger was: the fan must rest after it like after any release.
+TEST_CASE("the fan falls asleep after a cover drag let go mid-way, either way, and after leafs and a lock", "[sleep][fan]") {
+  const glm::vec2 pushes[] = {{0, -150}, {0, 150}, {-120, 0}, {90, 90}};
+  for (glm::vec2 push : pushes) {
+    Table tb;
+    REQUIRE(tb.until_asleep() < 3);
+    tb.leaf(4, -5);
+    tb.leaf(8, 6);
+    REQUIRE(tb.until_asleep() < 4);
+    const glm::vec2 g = tb.on({Part::Kind::cover}, 0.5f);
+    REQUIRE(tb.fan.finger_begin(3, {Part::Kind::cover}, g, tb.t));
+    for (int k = 1; k <= 36; ++k) tb.fan.finger_move(3, g + push * (k / 36.0f), tb.t += kStep);
+    tb.fan.finger_end(3, g + push, {0, 0}, tb.t);
+    INFO("push (" << push.x << ", " << push.y << "): fastest " << fastest(tb.fan) << " px/s");
+    CHECK(tb.until_asleep(10) < 4);
+    INFO("then fastest " << fastest(tb.fan) << " px/s");
+    CHECK(tb.fan.at_rest());
+  }
+}
