@@ -56,8 +56,11 @@ int Fan::rule(Rule r, int i) {
 
 // Ordering links each attached blade to the previous attached one (the
 // cover for the first); the spacing measures from the cover, by
-// rank. While a finger holds the cover, the first pair also pushes the open
-// state, so turning the cover opens or closes the fan.
+// rank. While a finger holds the cover, the first blade's minimum gap and
+// slot spring also push the open state, so turning the cover opens or
+// closes the fan. Its maximum gap does not: a rigid shove on the weightless
+// open state, as a jerked cover left a closed stack, threw the open state
+// and (through the spans, scaled by it) the cover about, off the screen.
 void Fan::relink() {
   int p = ring_, q = cover_tip_, rank = 0;
   const bool pushing = magic_ && cover_fingers() > 0;
@@ -66,7 +69,7 @@ void Fan::relink() {
     if (!seated(i)) continue;
     for (ConstraintId id : {b.gap_min, b.gap_max}) {
       AngleRange& o = world_.get<AngleRange>(id);
-      o.r0 = p, o.r1 = q, o.push_scalar = pushing && rank == 0;
+      o.r0 = p, o.r1 = q, o.push_scalar = pushing && rank == 0 && id == b.gap_min;
     }
     // From the cover the first blade may go nearly all the way round (the
     // span stops it); between blades a gap stays under half a turn (by the

@@ -501,3 +501,36 @@ TEST_CASE("fan 11: magic switched off at run time: blades pass each other, taps 
   CHECK(tb.fan.magic());
   CHECK(tb.fan.set_lock(true, tb.t));
 }
+
+// The daemon's fan on a 1920x1080 screen, its cover turned away from the
+// closed stack as a finger does it through the gesture binding: gripped
+// where it landed, then (once the touch is a drag) a jump of the drag's
+// slop, here 3 degrees, in one frame; and once smoothly.
+TEST_CASE("fan 4b: a big closed fan opens when its cover is turned away, even with a jump, its rivet nearly still", "[fan]") {
+  for (float jump : {0.0f, 3.0f}) {
+    FanParams p;
+    p.ring = {960, 918};
+    p.blade_length = 421.2f, p.blade_width = 84.24f, p.sub_length = 238.7f, p.sub_width = 56.2f;
+    Table tb(p);
+    tb.fan.tap({Part::Kind::cover}, tb.t);
+    tb.run(1.5);
+    REQUIRE(tb.fan.open() < 0.01f);
+    const glm::vec2 c = tb.ring();
+    const float a0 = tb.fan.angle({Part::Kind::cover});
+    auto at = [&](float turn_deg) { return around(c, 0.8f * p.blade_length, a0 - deg(turn_deg)); };
+    REQUIRE(tb.fan.finger_begin(1, {Part::Kind::cover}, at(0), tb.t));
+    float worst = 0, swing = 0;
+    for (int k = 0; k <= 110; ++k) {
+      const float turn = jump + 0.15f * static_cast<float>(k);
+      tb.fan.finger_move(1, at(turn), tb.t += 8000);
+      worst = std::max(worst, glm::length(tb.ring() - c));
+      swing = std::max(swing, std::fabs(to_deg(wrapped_difference(tb.fan.angle({Part::Kind::cover}), a0 - deg(turn)))));
+    }
+    tb.fan.finger_end(1, at(jump + 0.15f * 110), {0, 0}, tb.t);
+    tb.run(1.5);
+    INFO("jump " << jump << " deg: rivet moved up to " << worst << " px, cover off the finger by up to " << swing << " deg");
+    CHECK(tb.fan.open() > 0.98f);         // past half way: it drifted open
+    CHECK(worst < 0.1f * p.blade_length);  // the rivet does not wander (it flew off the screen)
+    CHECK(swing < 6);                      // the cover follows the finger, no wild swing
+  }
+}
