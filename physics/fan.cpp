@@ -81,10 +81,11 @@ void Fan::declare() {
   // Hinges: blades on the ring (breaking by distance), sub-blades on their blade.
   for (Blade& b : blades_) b.hinge = world_.add(Hinge{.p = b.pivot, .a = ring_}, Stiffness::spring(P.hinge_hz));
   for (int i = 0; i < n; ++i) declare_subs(i);
-  // Table friction: the idle cover stays where it was put.
+  // Table friction: the idle cover stays where it was put; while the fan
+  // re-orients, it turns about its rivet, which stays.
   for (int k = 0; k < 2; ++k)
     anchor_[k] = world_.add(PointGoal{.p = ring_ + k, .goal = world_.x(ring_ + k)}, Stiffness::settle(0.05f),
-                            rule(Rule::anchored));
+                            rule(k == 0 ? Rule::pinned : Rule::anchored));
   // OpenState.Relax[1, !cover.IsTouched] drifts toward its goal (the cover's
   // pairs below push it while the cover is touched); each bloom alike.
   const Stiffness drift = Stiffness::settle(P.drift_s);

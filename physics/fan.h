@@ -114,7 +114,7 @@ class Fan {
 
  private:
   // The conditions of the constraint table (fan.cpp), per blade where it matters.
-  enum class Rule : std::uint8_t { ordered, spacing, grouped, locked, turning, loose, grid, blooming, anchored };
+  enum class Rule : std::uint8_t { ordered, spacing, grouped, pinned, locked, turning, loose, grid, blooming, anchored };
   struct Blade {
     int body = -1, pivot = -1, tip = -1, bloom = -1;  // bloom: scalar
     ConstraintId hinge, gap_min, gap_max, span, spread, group, lock, turn, hold[2], edge[2], bloom_goal;

@@ -46,6 +46,7 @@ bool Fan::holds(Rule r, int i) const {
     case Rule::grid: return grid_;
     case Rule::blooming: return magic_ && blooming();
     case Rule::anchored: return cover_fingers() == 0 && reorient_ < 0;
+    case Rule::pinned: return cover_fingers() == 0;
   }
   return false;
 }

@@ -88,11 +88,18 @@ bool close(const json& a, const json& b, double tol = 0.5) {
 
 TEST_CASE("two tables: each fan ends as its own recording replayed alone, and a touch reaches only its own table") {
   const json alone_taps = replayed(taps, ""), alone_tour = replayed(tour, own_deck);
-  // The two recordings leave different fans: the taps leave it open, the
-  // tour ends with it closed; a table fed the other's touches would not
-  // end as its own recording alone.
+  // The two recordings leave different fans: the taps leave the fan open
+  // where it was, the tour (which locks and moves it, and re-orients it)
+  // leaves it moved and turned; a table fed the other's touches would not end as
+  // its own recording alone.
+  auto apart = [](const json& a, const json& b) {
+    return std::hypot(a["cover"]["pivot"][0].get<double>() - b["cover"]["pivot"][0].get<double>(),
+                      a["cover"]["pivot"][1].get<double>() - b["cover"]["pivot"][1].get<double>());
+  };
   CHECK(alone_taps["open"] == 1.0);
-  CHECK(alone_tour["open"] == 0.0);
+  CHECK(alone_tour["open"] == 1.0);
+  CHECK(apart(alone_taps, alone_tour) > 40);
+  CHECK(std::abs(std::remainder(alone_taps["cover"]["angle_deg"].get<double>() - alone_tour["cover"]["angle_deg"].get<double>(), 360.0)) > 10);
 
   Daemon d("tables", two_tables, {"--touch-recording", taps, "--touch-recording", tour, "--touch-recording", other});
   REQUIRE(d.ready);
