@@ -48,3 +48,42 @@ TEST_CASE("closing the fan after a re-orient leaves it at rest where it stood", 
   CHECK(glm::length(ring(fan) - before) < 20);
   CHECK(fan.at_rest());
 }
+
+// bench-soak --seed 3 (and 1): a one-finger drag on a closed fan's cover
+// whose first move turns it away from the blades by ~4 degrees in one step
+// (the recogniser starts the drag only past its threshold, so the first
+// move is a jump of ~16 px) sends the whole fan spinning: within one step
+// the kinetic energy goes from 0 to ~1e10 and the cover turns ~17 degrees,
+// not the 4 asked: the cover's maximum gap pushed the open state, which
+// pushed the cover on (a loop with a gain above 1). Fixed in the fan's
+// table: only the minimum gap and the slot spring move the open state.
+TEST_CASE("a quick first turn of a closed fan's cover opens it without sending the fan spinning",
+          "[fan][rest][spin]") {
+  FanParams p;  // the soak's 1920x1080 sizes (0.39 of the shorter side)
+  p.blade_length = 421.2f, p.blade_width = 84.24f, p.sub_length = 238.7f, p.sub_width = 56.16f;
+  p.ring = {640, 640}, p.cover_deg = -64;
+  Fan fan(demo_catalogue(), p);
+  Clock clock{fan};
+  fan.resize(1920, 1080, clock.t);
+  clock.run(3);
+  fan.tap({Part::Kind::cover}, clock.t);  // close
+  clock.run(5);
+  REQUIRE(fan.open() == Approx(0).margin(0.01));
+  REQUIRE(fan.at_rest());
+  const auto [a, b] = fan.particles({Part::Kind::cover});
+  glm::vec2 at = fan.world().x(a) + 0.5f * (fan.world().x(b) - fan.world().x(a));
+  REQUIRE(fan.finger_begin(1, {Part::Kind::cover}, at, clock.t));
+  double worst = 0;
+  for (int k = 0; k < 30; ++k) {  // up and to the left, ~1800 px/s: away from the blades
+    clock.t += 9009;
+    at += glm::vec2{-12, -11};
+    fan.finger_move(1, at, clock.t);
+    worst = std::max(worst, fan.world().kinetic_energy());
+  }
+  fan.finger_end(1, at, {0, 0}, clock.t);
+  // The ring (200x a blade) following a finger at 1800 px/s has ~3e8; a
+  // spinning fan has 1e10.
+  CHECK(worst < 1e9);
+  clock.run(10);
+  CHECK(fan.at_rest());
+}
