@@ -128,7 +128,8 @@ TEST_CASE("event times that jump back or hours forward: the fan stays whole and 
   // A drag after all that is still a drag.
   seen.clear();
   // On the blade that was dragged, where it stays (leafed blades stay put).
-  const BladeSnapshot& b = table.snapshot().blades[6];
+  const FanSnapshot snap = table.snapshot();  // kept: b refers into it
+  const BladeSnapshot& b = snap.blades[6];
   const glm::vec2 on = b.pivot + 0.8f * (b.tip - b.pivot);
   REQUIRE(table.fan().hit_test(on).kind == Part::Kind::blade);
   const double x = on.x / 1920, y = on.y / 1080;
