@@ -33,8 +33,18 @@ inline void project(Bounds& c, const Solve& s) {
   if (!(W > 0)) return;
   const StiffnessCoeffs& k = s.k[c.head.stiffness];
   const glm::vec2 v = p - s.xp[c.p];
-  float lx = 0, ly = 0;  // an inequality: no memory between iterations
-  s.x[c.p] += W * glm::vec2{C.x != 0 ? row(k, C.x, W, lx, v.x) : 0, C.y != 0 ? row(k, C.y, W, ly, v.y) : 0};
+  // A spring keeps its multiplier through the substep's iterations, as every
+  // other row does: rebuilt from 0 each iteration, the rows drove the
+  // particle until C + gamma v = 0, a speed of the whole penetration over
+  // gamma steps (a blade 500 px off screen came back at 20000 px/s, crossed
+  // the screen and was fired back from the other edge, and so on). An
+  // inequality only pushes: a multiplier left from the other side is dropped.
+  auto axis = [&](float e, float& lambda, float ve) {
+    if (e == 0) return 0.0f;
+    if (lambda * e > 0) lambda = 0;
+    return row(k, e, W, lambda, ve);
+  };
+  s.x[c.p] += W * glm::vec2{axis(C.x, c.head.lambda, v.x), axis(C.y, c.head.lambda_y, v.y)};
 }
 
 }  // namespace fandeck

@@ -87,3 +87,43 @@ TEST_CASE("a quick first turn of a closed fan's cover opens it without sending t
   clock.run(10);
   CHECK(fan.at_rest());
 }
+
+// bench-soak --seed 2 at t~7732 s: the open fan's ring stands off the right
+// edge (1993, 220); a long press on the cover turns the grid on, and in that
+// step the kinetic energy jumps from ~30 to 6.7e9, then stays at 1e9..2e9
+// for over a minute: the blades never settle into their cells.
+TEST_CASE("turning the grid on with the fan's ring off the screen's edge brings every blade to rest in its cell",
+          "[fan][rest][grid]") {
+  FanParams p;  // the soak's 1920x1080 sizes, as above
+  p.blade_length = 421.2f, p.blade_width = 84.24f, p.sub_length = 238.7f, p.sub_width = 56.16f;
+  p.ring = {1993, 220}, p.cover_deg = -123.2f;
+  Fan fan(demo_catalogue(), p);
+  Clock clock{fan};
+  fan.resize(1920, 1080, clock.t);
+  clock.run(3);
+  const int last = fan.blade_count() - 1;  // bloomed, its tip 500 px past the edge
+  fan.tap({Part::Kind::blade, last}, clock.t);
+  clock.run(3);
+  REQUIRE(fan.open() == Approx(1).margin(0.01));
+  REQUIRE(fan.expanded(last));
+  REQUIRE(fan.at_rest());
+  REQUIRE(fan.set_grid(true, clock.t));
+  double worst = 0;
+  for (int k = 0; k < 600; ++k) {  // 5 s
+    clock.run(1.0 / 120);
+    worst = std::max(worst, fan.world().kinetic_energy());
+  }
+  INFO("peak kinetic energy " << worst);
+  CHECK(worst < 1e9);  // from on screen a grid flight peaks at 2e8..4e8; off it, 6e8
+  CHECK(fan.at_rest());
+  for (int i = 0; i < fan.blade_count(); ++i) {
+    const auto [a, b] = fan.particles({Part::Kind::blade, i});
+    for (int q : {a, b}) {
+      const glm::vec2 x = fan.world().x(q);
+      CHECK(x.x >= 0);
+      CHECK(x.x <= 1920);
+      CHECK(x.y >= 0);
+      CHECK(x.y <= 1080);
+    }
+  }
+}
