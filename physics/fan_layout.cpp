@@ -133,6 +133,11 @@ void Fan::place_cells() {
       e.lo = lo, e.hi = hi;
       if (grid_) world_.get<PointGoal>(b.hold[k]).goal = world_.posed(b.body, k, cell(i));
     }
+    // The pull wakes the blade, not its sub-blades: asleep, they are
+    // immovable, and their hinges would hold the blade in its old cell.
+    if (grid_)
+      for (int sb : b.sub_body)
+        for (int q = world_.body(sb).first, e = q + 2; q < e; ++q) world_.set_velocity(q, world_.velocity(q));
   }
 }
 

@@ -42,7 +42,10 @@ bool Fan::holds(Rule r, int i) const {
       return magic_ && seated(i) && !spacing() && !locked() && !grid_ && reorient_ < 0 && !held(i);
     case Rule::locked: return locked() && seated(i);
     case Rule::turning: return reorient_ >= 0 && (i < 0 || seated(i));
-    case Rule::loose: return !seated(i) && !blades_[i].docking;  // a flight home may leave the screen
+    // A flight home may leave the screen; in the grid the pull to its cell
+    // (inside the screen) owns a blade: an 8 Hz edge on a blade that starts
+    // 500 px outside it kicked it in at 10^4 px/s, against the flight.
+    case Rule::loose: return !seated(i) && !blades_[i].docking && !grid_;
     case Rule::grid: return grid_;
     case Rule::blooming: return magic_ && blooming();
     case Rule::anchored: return cover_fingers() == 0 && reorient_ < 0;
