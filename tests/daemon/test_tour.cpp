@@ -165,9 +165,9 @@ TEST_CASE("the scene-0 recording, replayed with magic off, leafs a blade and is 
   CHECK(turned > 20);
 }
 
-// Scene 0 as the paper has it needs the fan's magic-off rewrite (issue 10,
-// item 4): until it lands this reports what is still missing.
-TEST_CASE("scene 0 with magic off: the leafed blade passes its neighbour and a tap does not close the fan", "[!mayfail]") {
+// Scene 0 as the paper has it: with magic off blades pass each other on the
+// rivet and a tap on the cover is only a touch.
+TEST_CASE("scene 0 with magic off: the leafed blade passes its neighbour and a tap does not close the fan") {
   const std::string config = magic_off_config();
   const std::vector<Json> fans = trace(data + "/tour-scene0.yml", " --config " + config);
   std::remove(config.c_str());
