@@ -6,7 +6,7 @@
 // pull up to the break (a small jerk), never the whole tug.
 #pragma once
 
-#include "physics/constraint.h"
+#include "physics/kernel/pivot.h"
 
 namespace fandeck {
 
@@ -29,22 +29,14 @@ void links(const Hinge& c, const Extent&, V&& v) {
 }
 
 inline void project(Hinge& c, const Solve& s) {
-  glm::vec2* x = s.x;
-  const glm::vec2 C = x[c.p] - x[c.a];
+  const glm::vec2 C = s.x[c.p] - s.x[c.a];
   const float d2 = C.x * C.x + C.y * C.y;
   if (d2 <= s.slop * s.slop) return;
   if (c.break_px > 0 && d2 > c.break_px * c.break_px) {
     c.head.enabled = false;  // torn off: the owner sees it and lets go
     return;
   }
-  const float wp = s.w[c.p], wa = s.w[c.a], W = wp + wa;
-  if (!(W > 0)) return;
-  const StiffnessCoeffs& k = s.k[c.head.stiffness];
-  glm::vec2 dC{0, 0};
-  if (k.gamma != 0) dC = (x[c.p] - s.xp[c.p]) - (x[c.a] - s.xp[c.a]);
-  const glm::vec2 dl{row(k, C.x, W, c.head.lambda, dC.x), row(k, C.y, W, c.head.lambda_y, dC.y)};
-  x[c.p] += wp * dl;
-  x[c.a] -= wa * dl;
+  pin_point(c.head, s, c.p, c.a, c.a, 0, C);
 }
 
 }  // namespace fandeck

@@ -9,7 +9,7 @@
 #include <algorithm>
 #include <cstdint>
 
-#include "physics/constraint.h"
+#include "physics/kernel/deadline.h"
 
 namespace fandeck {
 
@@ -22,12 +22,7 @@ struct Homing {
   ConstraintHead head{};  // last, so designated initialisers can skip it
 };
 
-inline const char* check(const Homing& c, const Extent& e) {
-  if (!e.particle(c.p)) return "particle out of range";
-  if (!finite(c.goal)) return "goal not finite";
-  if (c.k1 < c.k0) return "arrives before it starts";
-  return nullptr;
-}
+inline const char* check(const Homing& c, const Extent& e) { return check_deadline(c, e); }
 
 template <class V>
 void links(const Homing& c, const Extent&, V&& v) {
@@ -42,16 +37,8 @@ inline double homing_room(double u) {
 }
 
 inline void project(Homing& c, const Solve& s) {
-  if (!(s.w[c.p] > 0)) return;
-  const double span = static_cast<double>(c.k1 - c.k0);
-  const double u0 = span > 0 ? static_cast<double>(s.substep - c.k0) / span : 1.0;
-  const double u1 = span > 0 ? static_cast<double>(s.substep + 1 - c.k0) / span : 1.0;
-  if (u1 >= 1) {  // arrived: at rest on the goal
-    s.x[c.p] = c.goal;
-    s.xp[c.p] = c.goal;
-    return;
-  }
-  s.keep_awake(c.p);
+  double u0 = 0, u1 = 0;
+  if (!deadline_leg(c, s, u0, u1)) return;
   const double r0 = homing_room(u0), r1 = homing_room(u1);
   const float f = r0 > 1e-9 ? static_cast<float>(1 - r1 / r0) : 1.0f;
   s.x[c.p] += f * (c.goal - s.x[c.p]);

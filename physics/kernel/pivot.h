@@ -28,22 +28,30 @@ void links(const Pivot& c, const Extent&, V&& v) {
   v.particle(c.p), v.particle(c.a), v.particle(c.b);
 }
 
-inline void project(Pivot& c, const Solve& s) {
+// The two rows that put p on the point (1 - t) x_a + t x_b, off by C now:
+// shared by the pivot and the hinge (b == a, t == 0: on particle a).
+inline void pin_point(ConstraintHead& h, const Solve& s, std::int32_t p, std::int32_t a, std::int32_t b, float t,
+                      glm::vec2 C) {
   glm::vec2* x = s.x;
   const glm::vec2* xp = s.xp;
   const float* w = s.w;
-  const float t = c.t, u = 1 - t;
-  const glm::vec2 C = x[c.p] - (u * x[c.a] + t * x[c.b]);
-  if (C.x * C.x + C.y * C.y <= s.slop * s.slop) return;
-  const float W = w[c.p] + w[c.a] * u * u + w[c.b] * t * t;
+  const float u = 1 - t;
+  const float W = w[p] + w[a] * u * u + w[b] * t * t;
   if (!(W > 0)) return;
-  const StiffnessCoeffs& k = s.k[c.head.stiffness];
+  const StiffnessCoeffs& k = s.k[h.stiffness];
   glm::vec2 dC{0, 0};
-  if (k.gamma != 0) dC = (x[c.p] - xp[c.p]) - u * (x[c.a] - xp[c.a]) - t * (x[c.b] - xp[c.b]);
-  const glm::vec2 dl{row(k, C.x, W, c.head.lambda, dC.x), row(k, C.y, W, c.head.lambda_y, dC.y)};
-  x[c.p] += w[c.p] * dl;
-  x[c.a] -= (w[c.a] * u) * dl;
-  if (c.b != c.a) x[c.b] -= (w[c.b] * t) * dl;
+  if (k.gamma != 0) dC = (x[p] - xp[p]) - u * (x[a] - xp[a]) - t * (x[b] - xp[b]);
+  const glm::vec2 dl{row(k, C.x, W, h.lambda, dC.x), row(k, C.y, W, h.lambda_y, dC.y)};
+  x[p] += w[p] * dl;
+  x[a] -= (w[a] * u) * dl;
+  if (b != a) x[b] -= (w[b] * t) * dl;
+}
+
+inline void project(Pivot& c, const Solve& s) {
+  const float t = c.t, u = 1 - t;
+  const glm::vec2 C = s.x[c.p] - (u * s.x[c.a] + t * s.x[c.b]);
+  if (C.x * C.x + C.y * C.y <= s.slop * s.slop) return;
+  pin_point(c.head, s, c.p, c.a, c.b, t, C);
 }
 
 }  // namespace fandeck

@@ -9,7 +9,7 @@
 #include <algorithm>
 #include <cstdint>
 
-#include "physics/constraint.h"
+#include "physics/kernel/deadline.h"
 
 namespace fandeck {
 
@@ -22,12 +22,7 @@ struct Telekinesis {
   ConstraintHead head{};  // last, so designated initialisers can skip it
 };
 
-inline const char* check(const Telekinesis& c, const Extent& e) {
-  if (!e.particle(c.p)) return "particle out of range";
-  if (!finite(c.goal)) return "goal not finite";
-  if (c.k1 < c.k0) return "arrives before it starts";
-  return nullptr;
-}
+inline const char* check(const Telekinesis& c, const Extent& e) { return check_deadline(c, e); }
 
 template <class V>
 void links(const Telekinesis& c, const Extent&, V&& v) {
@@ -40,16 +35,8 @@ inline float smoothstep(double u) {
 }
 
 inline void project(Telekinesis& c, const Solve& s) {
-  if (!(s.w[c.p] > 0)) return;
-  const double span = static_cast<double>(c.k1 - c.k0);
-  const double u0 = span > 0 ? static_cast<double>(s.substep - c.k0) / span : 1.0;
-  const double u1 = span > 0 ? static_cast<double>(s.substep + 1 - c.k0) / span : 1.0;
-  if (u1 >= 1) {  // arrived: at rest on the goal
-    s.x[c.p] = c.goal;
-    s.xp[c.p] = c.goal;
-    return;
-  }
-  s.keep_awake(c.p);
+  double u0 = 0, u1 = 0;
+  if (!deadline_leg(c, s, u0, u1)) return;
   const glm::vec2 start = s.xp[c.p];
   const float s0 = smoothstep(u0), s1 = smoothstep(u1);
   const float f = 1 - s0 > 1e-6f ? (s1 - s0) / (1 - s0) : 1.0f;
