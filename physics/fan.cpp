@@ -202,6 +202,7 @@ bool Fan::finger_begin(int id, Part part, glm::vec2 p, std::int64_t t_us) {
   const bool hinged = part.kind == Part::Kind::sub_blade || (part.kind == Part::Kind::blade && seated(part.blade));
   if (free == fingers_.end() || !grip(world_, free->grip, a, b, p, p, hinged)) return false;
   free->id = id, free->part = part;
+  world_.conditions_changed();  // held, cover fingers, locked
   // Super strength: a gripped blade swings about its hinge with a heavy tip,
   // so the ordering pushes its neighbours out of the way, not it.
   if (hinged && magic_) world_.set_inverse_mass(b, 0.02f * world_.inverse_mass(b));
@@ -241,6 +242,7 @@ void Fan::let_go(Finger& f, glm::vec2 v) {
                             part.kind == Part::Kind::blade ? params_.blade_inverse_mass : params_.sub_inverse_mass);
   release_grip(world_, f.grip, finite(v) ? v : glm::vec2{0, 0});
   f.id = -1;
+  world_.conditions_changed();
   arm_breaks();
   if (part.kind == Part::Kind::cover && cover_fingers() == 0) after_cover_release();
   if (part.kind != Part::Kind::cover) capture_group(false);  // the new grouping
@@ -274,6 +276,7 @@ void Fan::finger_end(int id, glm::vec2 p, glm::vec2 v, std::int64_t t_us) {
 void Fan::dock(int i, float seconds, float angle) {
   Blade& b = blades_[i];
   b.docking = true;
+  world_.conditions_changed();  // loose
   fly_body(world_, b.flight, {world_.x(ring_), angle}, seconds);
   const glm::vec2 hinge = world_.x(ring_) + sub_hinge() * params_.blade_length * unit_at(angle);
   for (const Flight& f : b.sub_flight) fly_body(world_, f, {hinge, angle}, seconds);
@@ -284,6 +287,7 @@ void Fan::land_all(int i) {
   land(world_, b.flight);
   for (const Flight& f : b.sub_flight) land(world_, f);
   b.docking = false;
+  world_.conditions_changed();
 }
 
 bool Fan::set_lock(bool on, std::int64_t t_us) {
@@ -291,6 +295,7 @@ bool Fan::set_lock(bool on, std::int64_t t_us) {
   if (!magic_) return false;
   if (on && !locked()) capture_lock();
   locked_ = on;
+  world_.conditions_changed();
   if (!locked()) capture_group(false);
   return true;
 }
@@ -303,6 +308,7 @@ bool Fan::reorient(int i, std::int64_t t_us) {
   if (i < 0) {
     const bool was = reorient_ >= 0;
     reorient_ = -1;
+    world_.conditions_changed();
     if (was) {  // the fan stays as turned
       for (int k = 0; k < 2; ++k) world_.get<PointGoal>(anchor_[k]).goal = world_.x(ring_ + k);
       capture_group(false);
@@ -317,6 +323,7 @@ bool Fan::reorient(int i, std::int64_t t_us) {
   for (int k = 0; k < blade_count(); ++k)
     aim(blades_[k].turn, goal + wrapped_difference(angle({Part::Kind::blade, k}), cover));
   reorient_ = i;
+  world_.conditions_changed();
   return true;
 }
 
@@ -338,6 +345,7 @@ bool Fan::set_grid(bool on, std::int64_t t_us) {
     }
   }
   grid_ = on;
+  world_.conditions_changed();
   if (on) place_cells();
   relink();
   return true;
@@ -371,6 +379,7 @@ bool Fan::set_magic(bool on, std::int64_t t_us) {
     locked_ = false;
   }
   magic_ = on;
+  world_.conditions_changed();
   apply_magic();
   return true;
 }

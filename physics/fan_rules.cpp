@@ -31,6 +31,10 @@ bool Fan::spacing() const {
   return open() < 0.999f || world_.get<ScalarGoal>(open_goal_).goal < 0.5f;
 }
 
+// What a rule reads besides the world (magic_, locked_, grid_, reorient_,
+// the fingers, a blade's docking) is written only where the fan then calls
+// world_.conditions_changed(): an asleep world re-reads its conditions only
+// when told, or when something in it was written.
 bool Fan::holds(Rule r, int i) const {
   auto blooming = [&] {
     return world_.scalar(blades_[i].bloom) < 0.999f || world_.get<ScalarGoal>(blades_[i].bloom_goal).goal < 0.5f;

@@ -87,7 +87,7 @@ int World::add_particle(glm::vec2 x, float inverse_mass) {
   asleep_.insert(asleep_.begin() + static_cast<std::ptrdiff_t>(at), 0);
   moving_.insert(moving_.begin() + static_cast<std::ptrdiff_t>(at), 0);
   if (inverse_mass > 0) ++awake_free_;
-  adj_dirty_ = true;
+  adj_dirty_ = conds_stale_ = true;
   return particle_count() - 1;
 }
 
@@ -208,7 +208,7 @@ int World::add_scalar(float value, float inverse_mass, float lo, float hi) {
   asleep_.push_back(0);
   moving_.push_back(0);
   if (inverse_mass > 0) ++awake_free_;
-  adj_dirty_ = true;
+  adj_dirty_ = conds_stale_ = true;
   return scalar_count() - 1;
 }
 
@@ -226,6 +226,7 @@ int World::add_condition(std::function<bool(const World&)> predicate) {
   if (conds_.size() >= 32767) misuse("World::add_condition: too many conditions");
   conds_.push_back(std::move(predicate));
   cond_val_.push_back(1);
+  conds_stale_ = true;
   return static_cast<int>(conds_.size() - 1);
 }
 

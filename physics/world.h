@@ -7,7 +7,8 @@
 // Each step of 1/step_hz s is split into `substeps`; each substep
 //   1. advances morphs (rest lengths or shapes changing over time),
 //   2. Verlet-integrates every awake particle and scalar (velocity is x - x_prev),
-//   3. evaluates the conditions once,
+//   3. evaluates the conditions once (while everything sleeps, only when
+//      something they may read can have changed: see conditions_changed),
 //   4. runs `iterations` sweeps over the constraints in creation order
 //      (solved from lists kept between steps, ordered by level: the same
 //      bits as creation order, see world_order.cpp),
@@ -112,7 +113,13 @@ class World {
   void set_scalar(int s, float v);            // teleport: no velocity
 
   // --- conditions: evaluated once per substep, shared by any constraints ---
+  // While anything is awake they are read every substep. While everything
+  // sleeps they are read again only after a write to the world (any call
+  // that wakes, edits, enables or adds) or a substep, so an idle step costs
+  // nothing: a predicate that reads state outside the world (its owner's
+  // flags) must be followed by conditions_changed() whenever that changes.
   int add_condition(std::function<bool(const World&)> predicate);
+  void conditions_changed() { conds_stale_ = true; }  // re-read them before the next step
 
   // --- constraints, solved in creation order ---
   template <class C>
@@ -213,6 +220,7 @@ class World {
   std::vector<float> s_, sp_, sw_, s_lo_, s_hi_;
   std::vector<std::function<bool(const World&)>> conds_;
   std::vector<std::uint8_t> cond_val_;
+  bool conds_stale_ = true;  // something a condition may read changed since they were read
   std::vector<Stiffness> stiff_;
   std::vector<StiffnessCoeffs> coeffs_;
   Kinds::Stores stores_;
@@ -309,6 +317,7 @@ template <class C>
 C& World::get(ConstraintId id) {
   C& c = record<C>(id);
   wake_links(c);
+  conditions_changed();  // a predicate may read the record
   edits_.push_back({id, links_print(c)});
   return c;
 }
@@ -322,6 +331,7 @@ ConstraintId World::add(C c, Stiffness s, int condition) {
   c.head.condition = static_cast<std::int16_t>(condition);
   prepare_record(c);
   wake_links(c);
+  conditions_changed();
   adj_dirty_ = active_dirty_ = true;
   auto& v = store<C>();
   const auto index = static_cast<std::int32_t>(v.size());

@@ -12,9 +12,17 @@
 
 namespace fandeck {
 
-void World::wake_particle(int i) { rouse(i); }
+// Every write wakes what it writes, so waking is also where the conditions
+// learn that their inputs may have changed.
+void World::wake_particle(int i) {
+  conds_stale_ = true;
+  rouse(i);
+}
 
-void World::wake_scalar(int s) { rouse(particle_count() + s); }
+void World::wake_scalar(int s) {
+  conds_stale_ = true;
+  rouse(particle_count() + s);
+}
 
 void World::rouse(int node) {
   const auto n = static_cast<std::size_t>(node);
@@ -30,6 +38,7 @@ void World::rouse(int node) {
 }
 
 void World::wake_all() {
+  conds_stale_ = true;
   for (std::size_t n = 0; n < asleep_.size(); ++n) {
     calm_[n] = 0;
     if (asleep_[n]) rouse(static_cast<int>(n));

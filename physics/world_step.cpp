@@ -49,13 +49,15 @@ bool World::evaluate_conditions() {
     cond_val_[c] = v;
   }
   if (changed) wake_all();  // constraints came or went: nothing rests on the old set
+  conds_stale_ = false;
   return changed;
 }
 
 void World::step() {
   after_edits();
-  // Everything asleep: nothing would move, so nothing is computed.
-  const bool idle = awake_free_ == 0 && morphs_.empty() && !evaluate_conditions();
+  // Everything asleep: nothing would move, so nothing is computed; the
+  // conditions are read again only if something they read has changed.
+  const bool idle = awake_free_ == 0 && morphs_.empty() && !(conds_stale_ && evaluate_conditions());
   if (!idle) {
     const std::int64_t n0 = substeps_done();
     for (int k = 0; k < config_.substeps; ++k) substep_once(n0 + k);
@@ -133,6 +135,7 @@ void World::substep_once(std::int64_t n) {
   const std::int64_t sweeps = n * config_.iterations;
   for (int it = 0; it < config_.iterations; ++it) solve(n, it == 0, ((sweeps + it) & 1) != 0);
   sanitize(static_cast<float>(h));
+  conds_stale_ = true;  // the sweeps moved what the conditions read (then it may all sleep)
 }
 
 void World::solve(std::int64_t n, bool first, bool odd) {

@@ -2,6 +2,9 @@
 // interaction, an asleep fan costs no work, and waking is exact.
 #include <catch2/catch.hpp>
 
+#include <functional>
+#include <vector>
+
 #include <glm/geometric.hpp>
 
 #include "physics/angle.h"
@@ -107,6 +110,54 @@ TEST_CASE("waking is exact: an asleep fan stepped is bit-identical to one whose 
   CHECK(a0 == b0);
   CHECK(stepped == skipped);
   CHECK(long_idle == skipped);
+}
+
+namespace {
+// Each intent given to an asleep fan, left idle for `idle_us` of fan time
+// first (its conditions read once, then not again until something changes)
+// or not at all (they are read at its next step anyway): positions after
+// the next step and after the fan has rested again.
+std::vector<std::uint64_t> intents_after_idle(std::int64_t idle_us) {
+  using Intent = std::function<void(Fan&, std::int64_t)>;
+  const Part cover{Part::Kind::cover}, blade{Part::Kind::blade, 5};
+  const Intent intents[] = {
+      [](Fan& f, std::int64_t t) { f.set_lock(true, t); },
+      [](Fan& f, std::int64_t t) { f.set_lock(false, t); },
+      [&](Fan& f, std::int64_t t) { f.tap(blade, t); },  // bloom
+      [&](Fan& f, std::int64_t t) { f.tap(blade, t); },  // fold
+      [](Fan& f, std::int64_t t) { f.reorient(4, t); },
+      [&](Fan& f, std::int64_t t) { f.tap(cover, t); },  // close (ends the re-orient)
+      [&](Fan& f, std::int64_t t) { f.tap(cover, t); },  // open
+      [](Fan& f, std::int64_t t) { f.set_grid(true, t); },
+      [](Fan& f, std::int64_t t) { f.resize(1000, 700, t); },
+      [](Fan& f, std::int64_t t) { f.set_grid(false, t); },
+      [](Fan& f, std::int64_t t) { f.set_magic(false, t); },
+      [](Fan& f, std::int64_t t) { f.set_magic(true, t); },
+  };
+  Table tb;
+  tb.leaf(3, -8);
+  std::vector<std::uint64_t> seen;
+  for (const Intent& intent : intents) {
+    REQUIRE(tb.until_asleep(8) < 8);
+    tb.fan.advance_to(tb.t += idle_us);
+    intent(tb.fan, tb.t);
+    tb.fan.advance_to(tb.t += kStep);
+    seen.push_back(tb.fan.world().hash());
+  }
+  REQUIRE(tb.until_asleep(8) < 8);
+  seen.push_back(tb.fan.world().hash());
+  return seen;
+}
+}  // namespace
+
+TEST_CASE("an asleep fan left idle picks up every intent at its next step, as one that was not left idle",
+          "[sleep][fan][determinism]") {
+  const std::vector<std::uint64_t> idle = intents_after_idle(2'000'000), busy = intents_after_idle(0);
+  REQUIRE(idle.size() == busy.size());
+  for (std::size_t k = 0; k < idle.size(); ++k) {
+    INFO("after intent " << k);
+    CHECK(idle[k] == busy[k]);
+  }
 }
 
 namespace {

@@ -170,6 +170,60 @@ TEST_CASE("a condition switches its constraints on and off each substep", "[worl
   CHECK(w.x(p).x == Approx(50));
 }
 
+namespace {
+// A particle pulled to x = 50 while its owner's flag is up (state outside
+// the world, as the fan's fingers and modes are).
+struct Flagged {
+  World w;
+  int p = w.add_particle({0, 0}, 1);
+  bool up = false;
+  int reads = 0;
+  Flagged() {
+    const int cond = w.add_condition([this](const World&) { return ++reads, up; });
+    w.add(PointGoal{.p = p, .goal = {50, 0}}, Stiffness::rigid(), cond);
+  }
+  void step(bool poll) {  // poll: read the conditions before every step, as the world once did
+    if (poll) w.conditions_changed();
+    w.step();
+  }
+};
+}  // namespace
+
+TEST_CASE("an asleep world reads its conditions again only when told, and acts on them at the next step",
+          "[world][sleep]") {
+  Flagged told, polled, deaf;
+  for (int i = 0; i < 60; ++i) told.step(false), polled.step(true), deaf.step(false);
+  REQUIRE(told.w.asleep());
+  const int reads = told.reads;
+  const std::uint64_t still = told.w.hash();
+  for (int i = 0; i < 120; ++i) told.step(false), polled.step(true), deaf.step(false);
+  CHECK(told.reads == reads);  // an idle step reads nothing
+  CHECK(told.w.hash() == still);
+  told.up = polled.up = deaf.up = true;
+  told.w.conditions_changed();
+  told.step(false), polled.step(true), deaf.step(false);
+  CHECK(told.w.x(told.p).x == Approx(50));  // told: picked up at the next step
+  CHECK(deaf.w.x(deaf.p).x == 0);           // not told: the asleep world did not look
+  for (int i = 0; i < 120; ++i) told.step(false), polled.step(true);
+  CHECK(told.w.hash() == polled.w.hash());  // and as if it had polled all along
+  CHECK(told.w.asleep());
+}
+
+// Falling asleep freezes a particle exactly (zero velocity) after the step
+// has read its conditions: the next step must read them again.
+TEST_CASE("a condition that comes true as a particle falls asleep acts at the next step", "[world][sleep]") {
+  World w;
+  const int p = w.add_particle({0, 0}, 1);
+  w.set_velocity(p, {0.3f, 0});  // a creep under the sleep speed
+  const int stopped = w.add_condition([p](const World& v) { return v.velocity(p).x == 0; });
+  w.add(PointGoal{.p = p, .goal = {50, 0}}, Stiffness::rigid(), stopped);  // once it stops, home
+  while (!w.asleep() && w.steps() < 100) w.step();
+  REQUIRE(w.asleep());
+  CHECK(w.x(p).x < 1);
+  w.step();
+  CHECK(w.x(p).x == Approx(50));
+}
+
 TEST_CASE("bounds, centre goal and shape matching", "[world]") {
   World w;
   const int p = w.add_particle({500, -20}, 1);
