@@ -17,6 +17,8 @@
 
 #include <array>
 #include <cstdint>
+#include <map>
+#include <utility>
 #include <vector>
 
 #include <glm/vec2.hpp>
@@ -165,6 +167,7 @@ class Fan {
   glm::vec2 size_{1280, 800};
   bool magic_ = true, locked_ = false, grid_ = false;
   int reorient_ = -1;
+  std::map<std::pair<Rule, int>, int> rules_;  // (rule, blade) -> its condition
 };
 
 }  // namespace fandeck

@@ -58,8 +58,12 @@ bool Fan::holds(Rule r, int i) const {
   return false;
 }
 
+// One condition per rule and blade, shared by every constraint under it: the
+// world reads each once a substep (not once per sub-blade, hold and edge).
 int Fan::rule(Rule r, int i) {
-  return world_.add_condition([this, r, i](const World&) { return holds(r, i); });
+  const auto [at, added] = rules_.try_emplace({r, i}, -1);
+  if (added) at->second = world_.add_condition([this, r, i](const World&) { return holds(r, i); });
+  return at->second;
 }
 
 // Ordering links each attached blade to the previous attached one (the
