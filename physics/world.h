@@ -117,7 +117,8 @@ class World {
   // sleeps they are read again only after a write to the world (any call
   // that wakes, edits, enables or adds) or a substep, so an idle step costs
   // nothing: a predicate that reads state outside the world (its owner's
-  // flags) must be followed by conditions_changed() whenever that changes.
+  // flags) or the clock must be followed by conditions_changed() whenever
+  // that changes.
   int add_condition(std::function<bool(const World&)> predicate);
   void conditions_changed() { conds_stale_ = true; }  // re-read them before the next step
 
