@@ -31,6 +31,10 @@ bool Fan::spacing() const {
   return open() < 0.999f || world_.get<ScalarGoal>(open_goal_).goal < 0.5f;
 }
 
+// What a rule reads besides the world (magic_, locked_, grid_, reorient_,
+// the fingers, a blade's docking) is written only where the fan then calls
+// world_.conditions_changed(): an asleep world re-reads its conditions only
+// when told, or when something in it was written.
 bool Fan::holds(Rule r, int i) const {
   auto blooming = [&] {
     return world_.scalar(blades_[i].bloom) < 0.999f || world_.get<ScalarGoal>(blades_[i].bloom_goal).goal < 0.5f;
@@ -54,8 +58,12 @@ bool Fan::holds(Rule r, int i) const {
   return false;
 }
 
+// One condition per rule and blade, shared by every constraint under it: the
+// world reads each once a substep (not once per sub-blade, hold and edge).
 int Fan::rule(Rule r, int i) {
-  return world_.add_condition([this, r, i](const World&) { return holds(r, i); });
+  const auto [at, added] = rules_.try_emplace({r, i}, -1);
+  if (added) at->second = world_.add_condition([this, r, i](const World&) { return holds(r, i); });
+  return at->second;
 }
 
 // Ordering links each attached blade to the previous attached one (the
