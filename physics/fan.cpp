@@ -109,15 +109,16 @@ void Fan::declare() {
   for (int i = 0; i < n; ++i) {  // sub-blades: the same, by their bloom
     const Blade& b = blades_[i];
     int r0 = b.pivot;
+    float further = std::max(P.sub_first_deg - P.sub_open_deg, 0.0f);  // the first, from its blade
     for (int sb : b.sub_body) {
       const int q = world_.body(sb).first;
       AngleRange lo = ordering(range(q, q + 1, 0, kPi, b.bloom, rad(P.sub_min_deg)));
       AngleRange hi = ordering(range(q, q + 1, -0.5f * kPi, rad(P.closed_deg), b.bloom, 0,
-                                     rad(P.sub_max_deg - P.closed_deg)));
+                                     rad(P.sub_max_deg + further - P.closed_deg)));
       lo.r0 = hi.r0 = r0, lo.r1 = hi.r1 = r0 + 1;
       world_.add(lo, Stiffness::rigid(), rule(Rule::ordered));
       world_.add(hi, Stiffness::rigid(), rule(Rule::blooming, i));
-      r0 = q;
+      r0 = q, further = 0;
     }
   }
   // No blade comes round to the cover from behind: from the cover, each keeps
@@ -171,8 +172,8 @@ void Fan::declare_subs(int i) {
   for (std::size_t j = 0; j < b.sub_body.size(); ++j) {
     const int q = world_.body(b.sub_body[j]).first;
     world_.add(Pivot{.p = q, .a = b.pivot, .b = b.tip, .t = sub_hinge()});
-    AngleRange slot = range(q, q + 1, 0, 0, b.bloom, rad(P.sub_open_deg) * static_cast<float>(j + 1),
-                            rad(P.sub_open_deg) * static_cast<float>(j + 1));
+    const float bloomed = rad(P.sub_first_deg + P.sub_open_deg * static_cast<float>(j));
+    AngleRange slot = range(q, q + 1, 0, 0, b.bloom, bloomed, bloomed);
     slot.r0 = b.pivot, slot.r1 = b.tip;
     world_.add(slot, spread, rule(Rule::blooming, i));
   }
@@ -359,6 +360,7 @@ void Fan::tap(Part part, std::int64_t t_us) {  // toggle a drift goal: open stat
   if (cover) reorient(-1, t_us);
   ScalarGoal& g = world_.get<ScalarGoal>(cover ? open_goal_ : blades_[part.blade].bloom_goal);
   g.goal = g.goal > 0.5f ? 0.0f : 1.0f;
+  if (!cover && g.goal > 0.5f) blades_[part.blade].bloomed_at = ++blooms_;
   if (cover) capture_group(true);
 }
 

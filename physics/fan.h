@@ -44,7 +44,8 @@ struct FanParams {
   // while opening or closing no further apart than max_deg; closed: stacked
   // within closed_deg. Open and at rest, a blade stays where it is put.
   float open_deg = 12, min_deg = 6, max_deg = 20, closed_deg = 0.5f;
-  float sub_open_deg = 13, sub_min_deg = 6, sub_max_deg = 18;  // the same for sub-blades
+  float sub_open_deg = 15, sub_min_deg = 6, sub_max_deg = 18;  // the same for sub-blades, but bloomed
+  float sub_first_deg = 30;  // the first stands this far off its blade: clear of it, so it shows
   float spread_hz = 3, spread_zeta = 0.6f;  // spacing and grouping springs: the jiggle that settles
   float drift_s = 0.3f;          // open/close and bloom drift: 90 % in this time
   float damping_per_s = 4;       // air: a flicked blade glides |v| / damping px
@@ -122,6 +123,7 @@ class Fan {
     std::vector<Flight> sub_flight;  // folded along, so they bring no swing of their own
     bool was_seated = true, docking = false, strayed = false;  // strayed: taken away since torn off
     float grid_rel = 0;  // angle from the cover before the grid (undo)
+    int bloomed_at = 0;  // the count of blooms when it last bloomed: the latest is drawn on top
     std::vector<int> sub_body;
   };
   struct Finger { int id = -1; Part part; ConstraintId grip; };  // id -1: free slot
@@ -164,7 +166,7 @@ class Fan {
   std::array<Finger, 4> fingers_{};
   glm::vec2 size_{1280, 800};
   bool magic_ = true, locked_ = false, grid_ = false;
-  int reorient_ = -1;
+  int reorient_ = -1, blooms_ = 0;
 };
 
 }  // namespace fandeck

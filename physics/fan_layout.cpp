@@ -39,15 +39,20 @@ float Fan::angle(Part part) const {
 }
 
 // Bottom to top: attached blades in order, then bloomed families (their
-// sub-blades must show), the cover, and loose blades above everything.
+// sub-blades must show: a family's fan lies over the blades after it), the
+// latest bloom on top (the one just tapped shows whole), the cover, and
+// loose blades above everything.
 std::vector<int> Fan::draw_order() const {
   std::vector<int> o;
   const int n = blade_count();
   auto bloomed = [&](int i) { return world_.scalar(blades_[i].bloom) > 0.01f; };
   for (int i = 0; i < n; ++i)
     if (seated(i) && !bloomed(i)) o.push_back(i);
+  const auto families = static_cast<std::ptrdiff_t>(o.size());
   for (int i = 0; i < n; ++i)
     if (seated(i) && bloomed(i)) o.push_back(i);
+  std::stable_sort(o.begin() + families, o.end(),
+                   [&](int a, int b) { return blades_[a].bloomed_at < blades_[b].bloomed_at; });
   o.push_back(-1);
   for (int i = 0; i < n; ++i)
     if (!seated(i)) o.push_back(i);

@@ -70,7 +70,7 @@ TEST_CASE("fan 1: blades rotate about the ring; moving the fan jiggles them, the
   tb.run(1.5);
   const Part blade2{Part::Kind::blade, 2};
   const float sub0 = wrapped_difference(tb.fan.angle({Part::Kind::sub_blade, 2, 0}), tb.fan.angle(blade2));
-  CHECK(to_deg(sub0) == Approx(tb.fan.params().sub_open_deg).margin(0.5));
+  CHECK(to_deg(sub0) == Approx(tb.fan.params().sub_first_deg).margin(0.5));  // clear of its blade
   // Hinged where a folded sub-blade's tip meets its blade's tip.
   const FanParams& p = tb.fan.params();
   const auto hinge = tb.fan.particles({Part::Kind::sub_blade, 2, 3})[0];
