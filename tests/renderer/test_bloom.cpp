@@ -6,6 +6,7 @@
 
 #include <catch2/catch.hpp>
 
+#include "physics/angle.h"
 #include "physics/fan.h"
 #include "renderer/draw_list.h"
 
@@ -131,6 +132,29 @@ TEST_CASE("a category bloomed after another is drawn above it, so its sub-blades
   CHECK_FALSE(s.fan.expanded(3));
   CHECK(least_visible_sub_blade(f, 3) == 0);  // folded: wholly under its blade
   CHECK(least_visible_sub_blade(f, 4) >= 0.6);
+}
+
+TEST_CASE("a bloomed sub-blade is touched where it shows, leafs toward the next one and stays where it is left") {
+  Scene s({1280, 800});
+  s.fan.tap({Part::Kind::blade, 3}, s.t);
+  s.run(3);
+  const Part sub{Part::Kind::sub_blade, 3, 4}, next{Part::Kind::sub_blade, 3, 5};
+  const auto [hinge_p, tip_p] = s.fan.particles(sub);
+  const glm::vec2 hinge = s.fan.world().x(hinge_p);
+  const float reach = 0.85f * glm::length(s.fan.world().x(tip_p) - hinge), a0 = s.fan.angle(sub);
+  const float gap0 = wrapped_difference(s.fan.angle(next), a0);
+  REQUIRE(s.fan.hit_test(hinge + reach * unit_at(a0)) == sub);
+  const float turn = 0.5f * gap0;  // half way to the next sub-blade
+  REQUIRE(s.fan.finger_begin(1, sub, hinge + reach * unit_at(a0), s.t));
+  for (int k = 1; k <= 30; ++k) {
+    s.t += kStep;
+    s.fan.finger_move(1, hinge + reach * unit_at(a0 + turn * static_cast<float>(k) / 30), s.t);
+  }
+  s.fan.finger_end(1, hinge + reach * unit_at(a0 + turn), {0, 0}, s.t);
+  s.run(3);
+  CHECK(wrapped_difference(s.fan.angle(sub), a0) == Approx(turn).margin(0.02));  // within about 1 degree
+  CHECK(wrapped_difference(s.fan.angle(next), s.fan.angle(sub)) > 0);           // still in order
+  CHECK(s.fan.expanded(3));
 }
 
 TEST_CASE("folded sub-blades lie wholly under their category blade and nothing is off the screen, "
