@@ -40,8 +40,8 @@ float Fan::angle(Part part) const {
 
 // Bottom to top: attached blades in order, then bloomed families (their
 // sub-blades must show: a family's fan lies over the blades after it), the
-// latest bloom on top (the one just tapped shows whole), the cover, and
-// loose blades above everything.
+// latest bloom on top (no family bloomed before hides the one just tapped),
+// the cover, and loose blades above everything.
 std::vector<int> Fan::draw_order() const {
   std::vector<int> o;
   const int n = blade_count();
