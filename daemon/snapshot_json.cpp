@@ -36,6 +36,11 @@ nlohmann::ordered_json to_json(const FanSnapshot& s) {
   fan["cover"] = {{"pivot", point(s.cover.pivot)}, {"tip", point(s.cover.tip)}, {"angle_deg", r2(s.cover.angle_deg)}};
   auto& blades = fan["blades"] = nlohmann::ordered_json::array();
   for (const BladeSnapshot& b : s.blades) blades.push_back(blade(b, true));
+  // Blades a reload removed, while they fly off screen (absent otherwise).
+  if (!s.leaving.empty()) {
+    auto& leaving = fan["leaving"] = nlohmann::ordered_json::array();
+    for (const BladeSnapshot& b : s.leaving) leaving.push_back(blade(b, false));
+  }
   nlohmann::ordered_json j;
   j["t_ms"] = std::round(s.t_ms * 10) / 10;
   j["fan"] = std::move(fan);

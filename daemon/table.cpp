@@ -5,8 +5,24 @@ namespace fandeck {
 Table::Table(const TableOptions& options) : options_(options) { build(); }
 
 void Table::reconfigure(const TableOptions& options) {
+  const bool same_fan = options.fan == options_.fan && options.catalogue == options_.catalogue;
+  const bool same_size = options.width == options_.width && options.height == options_.height;
+  const bool same_input = same_fan && options.gestures == options_.gestures &&
+                          options.calibration == options_.calibration && options.rotation.degrees == options_.rotation.degrees;
   options_ = options;
-  build();
+  if (same_input && same_size) return;  // kiosk, TUIO and the like: the table is as it was
+  mapping_ = compose(options_.rotation.to_logical(), options_.calibration);
+  if (same_fan) {  // gestures or the touch mapping: the fan itself stays, bit for bit, its fingers let go
+    if (!same_size) fan_->resize(static_cast<float>(options_.width), static_cast<float>(options_.height), fan_now_us());
+    fan_->release_all(fan_now_us());
+  } else {  // the new fan takes over the running one's state (physics/fan_adopt.cpp), its clock from now
+    const std::unique_ptr<Fan> old = std::move(fan_);
+    fan_ = std::make_unique<Fan>(*old, options_.catalogue, options_.fan);
+    fan_->resize(static_cast<float>(options_.width), static_cast<float>(options_.height), 0);
+    skew_us_ = now_us_;
+  }
+  connect();
+  poke();
 }
 
 void Table::build() {
@@ -18,6 +34,11 @@ void Table::build() {
   std::int64_t settled = 0;
   for (; settled < 3'000'000 && !fan_->at_rest(); settled += 50'000) fan_->advance_to(settled);
   skew_us_ = now_us_ - settled;
+  connect();
+}
+
+// A new binding and recogniser on the fan: touches in progress are forgotten.
+void Table::connect() {
   binding_ = std::make_unique<Binding>(*fan_);
   // Touches land on whatever part of the fan is under them at that moment.
   HitTest hit = [this](const Contact& c) { return part_code(fan_->hit_test(to_screen(c.nx, c.ny))); };

@@ -72,8 +72,12 @@ class Table {
     const glm::vec2 p = to_screen(nx, ny);
     return {p.x / static_cast<float>(options_.width), p.y / static_cast<float>(options_.height)};
   }
-  // A reloaded configuration: the fan starts afresh with it (touches in
-  // progress end; a reload is an operator's action, not a user's).
+  // A reloaded configuration. The fan keeps what a visitor made of it: the
+  // same fan settings and catalogue keep the Fan itself; otherwise a new
+  // one takes over its state by label (Fan's carrying constructor: new
+  // blades lay in, removed ones fly out, a new layout is flown to). Touches
+  // in progress end unless nothing the input goes through changed (a
+  // reload is an operator's action, not a user's).
   void reconfigure(const TableOptions& options);
   // The fan back in its home layout, every touch forgotten (the attract
   // loop's start and end).
@@ -87,6 +91,7 @@ class Table {
 
  private:
   void build();
+  void connect();
   glm::vec2 to_screen(double nx, double ny) const;
   void handle(std::vector<Gesture>& gestures);
   void step_to(std::int64_t t_us);  // the fan to t_us, skipping from rest on

@@ -58,6 +58,7 @@ struct VelocityConfig {
   double quadratic_f_min = 30;
   int quadratic_min_samples = 6;
   int min_samples = 3;  // Flutter's _minSampleSize
+  friend bool operator==(const VelocityConfig&, const VelocityConfig&) = default;
 };
 
 struct RecognizerConfig {
@@ -94,6 +95,7 @@ struct RecognizerConfig {
   double min_flick_mm_s = 150;
   double max_flick_mm_s = 4000;
   VelocityConfig velocity;
+  friend bool operator==(const RecognizerConfig&, const RecognizerConfig&) = default;
 };
 
 // What is wrong with a configuration, one message per setting, named as

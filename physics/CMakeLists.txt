@@ -8,6 +8,7 @@ add_library(fandeck_physics STATIC
   world_order.cpp
   magic.cpp
   fan.cpp
+  fan_adopt.cpp
   fan_layout.cpp
   fan_rules.cpp
   catalogue.cpp

@@ -9,6 +9,7 @@
 #include <glm/geometric.hpp>
 
 #include "physics/angle.h"
+#include "physics/fan_carry.h"
 
 namespace fandeck {
 
@@ -382,6 +383,7 @@ void Fan::advance_to(std::int64_t t_us) {
 // After each step: a hinge that broke is a blade torn off; a docking blade
 // that arrived is seated on the ring.
 void Fan::on_step() {
+  Carry::step(*this);
   for (int i = 0; i < blade_count(); ++i) {
     Blade& b = blades_[i];
     if (b.was_seated && !seated(i)) torn(i);
@@ -397,7 +399,8 @@ void Fan::on_step() {
 bool Fan::at_rest() const {
   auto busy = [this](const Blade& b) { return b.docking || flying(world_, b.flight); };
   const bool touched = std::any_of(fingers_.begin(), fingers_.end(), [](const Finger& f) { return f.id >= 0; });
-  return !touched && std::none_of(blades_.begin(), blades_.end(), busy) && world_.at_rest();
+  return !touched && std::none_of(blades_.begin(), blades_.end(), busy) && leaving_.empty() &&
+         !flying(world_, relayout_) && world_.at_rest();
 }
 
 }  // namespace fandeck

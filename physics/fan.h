@@ -64,6 +64,7 @@ struct FanParams {
   bool magic = true;             // false = scene 0: natural constraints only
   // 120 Hz, 8 iterations; rest below 2 px/s (a creep nobody sees) so an idle fan sleeps.
   WorldConfig world{.iterations = 8, .sleep_speed = 2};
+  friend bool operator==(const FanParams&, const FanParams&) = default;
 };
 
 struct Part {
@@ -77,6 +78,8 @@ struct Part {
 class Fan {
  public:
   explicit Fan(Catalogue catalogue = demo_catalogue(), FanParams params = {});
+  // A reloaded fan (fan_adopt.cpp): `from`'s state carried over by label; see Carry.
+  Fan(const Fan& from, Catalogue catalogue, FanParams params);
   Fan(const Fan&) = delete;  // its conditions point back at it
   Fan& operator=(const Fan&) = delete;
 
@@ -93,6 +96,7 @@ class Fan {
   bool set_magic(bool on, std::int64_t t_us);
   void resize(float width, float height, std::int64_t t_us);
   void advance_to(std::int64_t t_us);         // run the fixed steps up to t_us
+  void release_all(std::int64_t t_us);        // every finger lets go, at rest (its touch is forgotten)
 
   FanSnapshot snapshot() const;
   bool at_rest() const;  // nothing moving, no finger down, nothing in flight
@@ -125,6 +129,9 @@ class Fan {
     std::vector<int> sub_body;
   };
   struct Finger { int id = -1; Part part; ConstraintId grip; };  // id -1: free slot
+  struct Carry;  // fan_adopt.cpp: a reload's state transfer, departures and relayout
+  friend struct Carry;
+  struct Leaving { std::vector<int> bodies; std::vector<Flight> flights; BladeSnapshot look; };
 
   void declare();  // the table
   void declare_blade(int i);
@@ -165,6 +172,8 @@ class Fan {
   glm::vec2 size_{1280, 800};
   bool magic_ = true, locked_ = false, grid_ = false;
   int reorient_ = -1;
+  std::vector<Leaving> leaving_;  // blades a reload removed, flying off screen
+  Flight relayout_;               // the cover, flying to a reload's new layout
 };
 
 }  // namespace fandeck

@@ -6,6 +6,7 @@
 #include <glm/common.hpp>
 
 #include "physics/angle.h"
+#include "physics/fan_carry.h"
 #include "physics/fan.h"
 
 namespace fandeck {
@@ -142,7 +143,7 @@ void Fan::place_cells() {
 }
 
 FanSnapshot Fan::snapshot() const {
-  FanSnapshot s{world_.time() * 1000, open(), locked(), grid_, {}, {}, draw_order()};
+  FanSnapshot s{world_.time() * 1000, open(), locked(), grid_, {}, {}, draw_order(), {}};
   auto fill = [&](BladeSnapshot& o, int id, const std::string& label, Rgb rgb, Part part, float width) {
     const auto [p, q] = particles(part);
     o.id = id, o.label = label, o.rgb = rgb, o.width_px = width;
@@ -161,6 +162,7 @@ FanSnapshot Fan::snapshot() const {
       fill(o.children.emplace_back(), n + i * static_cast<int>(c.subs.size()) + j, c.subs[j].label,
            c.subs[j].rgb, {Part::Kind::sub_blade, i, j}, params_.sub_width);
   }
+  Carry::snapshot(*this, s);
   return s;
 }
 

@@ -36,6 +36,7 @@ struct FanSnapshot {
   // catalogue order, then the cover). A bloomed family lies above its
   // neighbours, a loose blade above everything.
   std::vector<int> order;
+  std::vector<BladeSnapshot> leaving;  // removed by a reload, flying off screen (drawn on top)
 };
 
 }  // namespace fandeck

@@ -51,6 +51,7 @@ struct AimCone {
   float half_angle = 0.35f;  // rad: aim error still captured (20 degrees)
   float min_speed = 250;     // px/s: slower releases are not throws
   float reach = 0.3f;        // the natural glide must cover this share of the way
+  friend bool operator==(const AimCone&, const AimCone&) = default;
 };
 
 struct ShotVerdict {

@@ -65,6 +65,7 @@ struct WorldConfig {
   bool sleep = true;           // resting particles sleep (see above)
   float sleep_speed = 0.5f;    // px/s (scalars: 1e-6 per substep)
   float sleep_time = 0.25f;    // s
+  friend bool operator==(const WorldConfig&, const WorldConfig&) = default;
 };
 
 // Where a body is: its first particle's position and the angle of the

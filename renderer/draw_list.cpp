@@ -49,6 +49,7 @@ void DrawList::build(const FanSnapshot& fan, const Style& style) {
     for (const auto& b : fan.blades) flatten(b, style, 0);
     cover();
   }
+  for (const auto& b : fan.leaving) flatten(b, style, 0);  // a reload's removed blades, flying out on top
   for (std::size_t i = 0; i < all_.size(); ++i) {
     const DrawItem& it = all_[i];
     if (it.blade->attached && it.depth == 0) note_rivet(rivets_, it.shape);
