@@ -15,14 +15,15 @@ void Table::reconfigure(const TableOptions& options) {
   if (same_fan) {  // gestures or the touch mapping: the fan itself stays, bit for bit, its fingers let go
     if (!same_size) fan_->resize(static_cast<float>(options_.width), static_cast<float>(options_.height), fan_now_us());
     fan_->release_all(fan_now_us());
+    if (!same_size) poke();
   } else {  // the new fan takes over the running one's state (physics/fan_adopt.cpp), its clock from now
     const std::unique_ptr<Fan> old = std::move(fan_);
     fan_ = std::make_unique<Fan>(*old, options_.catalogue, options_.fan);
     fan_->resize(static_cast<float>(options_.width), static_cast<float>(options_.height), 0);
     skew_us_ = now_us_;
+    poke();
   }
   connect();
-  poke();
 }
 
 void Table::build() {

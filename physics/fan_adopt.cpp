@@ -9,7 +9,6 @@
 #include <cmath>
 #include <utility>
 
-#include <glm/common.hpp>
 #include <glm/geometric.hpp>
 
 #include "physics/angle.h"
@@ -175,7 +174,8 @@ void Fan::Carry::leave(Fan& f, const Fan& old, int j) {
 // cover until it lands. Returns where the ring will be.
 glm::vec2 Fan::Carry::relayout(Fan& f, const Fan& old) {
   World& w = f.world_;
-  const glm::vec2 ring = glm::clamp(old.world_.x(old.ring_) + f.params_.ring - old.params_.ring, glm::vec2{0, 0}, f.size_);
+  // As far from the new home as it was from the old one (a fan pulled aside stays aside).
+  const glm::vec2 ring = old.world_.x(old.ring_) + f.params_.ring - old.params_.ring;
   std::vector<int> bodies{f.cover_body_};
   for (const Blade& b : f.blades_) {
     bodies.push_back(b.body);

@@ -1,6 +1,6 @@
 fandeck_add_test(test-input
   SOURCES trace_util.cpp test_decoder.cpp test_recordings.cpp test_traces.cpp test_gesture_traces.cpp
-          test_pipeline.cpp test_trace_states.cpp test_fan_layout.cpp test_tour.cpp test_binding.cpp test_run.cpp test_rotation.cpp test_attract.cpp test_calibrate.cpp test_tuio.cpp test_tables.cpp
+          test_pipeline.cpp test_trace_states.cpp test_fan_layout.cpp test_tour.cpp test_binding.cpp test_run.cpp test_rotation.cpp test_attract.cpp test_calibrate.cpp test_tuio.cpp test_tables.cpp test_reload.cpp
   LIBS fandeck_daemon)
 
 # Live sources need a kernel: /dev/uinput. Where it is missing the test
