@@ -41,6 +41,7 @@ FanSnapshot on_output(const FanSnapshot& logical, Rotation r, int w, int h) {
   if (r.degrees == 0) return s;
   turn(s.cover, r, w, h);
   for (BladeSnapshot& b : s.blades) turn(b, r, w, h);
+  for (BladeSnapshot& b : s.leaving) turn(b, r, w, h);
   return s;
 }
 

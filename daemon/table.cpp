@@ -5,7 +5,9 @@ namespace fandeck {
 Table::Table(const TableOptions& options) : options_(options) { build(); }
 
 void Table::reconfigure(const TableOptions& options) {
-  const bool same_fan = options.fan == options_.fan && options.catalogue == options_.catalogue;
+  // Against the fan's own params: a window resized since keeps the old
+  // layout's (Table::resize), and the reload then flies it to the new one.
+  const bool same_fan = options.fan == fan_->params() && options.catalogue == options_.catalogue;
   const bool same_size = options.width == options_.width && options.height == options_.height;
   const bool same_input = same_fan && options.gestures == options_.gestures &&
                           options.calibration == options_.calibration && options.rotation.degrees == options_.rotation.degrees;

@@ -146,25 +146,26 @@ void Fan::Carry::lay_in(Fan& f, int i, glm::vec2 ring, float angle, float second
   for (const Flight& s : b.sub_flight) fly_body(f.world_, s, {hinge, angle}, seconds);
 }
 
-// Old's blade j is gone from the catalogue: a copy of it (and its
-// sub-blades) flies straight out along itself, past the screen's far corner.
-void Fan::Carry::leave(Fan& f, const Fan& old, int j) {
-  const Blade& o = old.blades_[j];
+// Old's blade j is gone from the catalogue (or was already leaving old):
+// a copy of it and its sub-blades flies straight out along it, past the
+// screen's far corner.
+void Fan::Carry::leave(Fan& f, const Fan& old, const std::vector<int>& bodies, BladeSnapshot look) {
   Leaving l;
-  l.look = old.snapshot().blades[static_cast<std::size_t>(j)];
+  l.look = std::move(look);
   l.look.attached = false;
-  const float a = old.angle({Part::Kind::blade, j});
-  const glm::vec2 away = (glm::length(f.size_) + 2 * old.params_.blade_length) * unit_at(a);
-  auto fly = [&](int body, float inverse_mass) {
+  auto ends = [&](int body) {
     const int q = old.world_.body(body).first;
-    const glm::vec2 p = old.world_.x(q), t = old.world_.x(q + 1);
-    const int b = f.add_blade_body(p, direction_angle(t - p), glm::length(t - p), inverse_mass);
+    return std::pair{old.world_.x(q), old.world_.x(q + 1)};
+  };
+  const auto [p0, t0] = ends(bodies.front());
+  const glm::vec2 away = (glm::length(f.size_) + 2 * glm::length(t0 - p0)) * glm::normalize(t0 - p0);
+  for (int body : bodies) {
+    const auto [p, t] = ends(body);
+    const int b = f.add_blade_body(p, direction_angle(t - p), glm::length(t - p), 1);
     l.bodies.push_back(b);
     l.flights.push_back(add_flight(f.world_, b));
     fly_body(f.world_, l.flights.back(), {p + away, direction_angle(t - p)}, leave_s);
-  };
-  fly(o.body, old.params_.blade_inverse_mass);
-  for (int sb : o.sub_body) fly(sb, old.params_.sub_inverse_mass);
+  }
   f.leaving_.push_back(std::move(l));
 }
 
@@ -174,8 +175,13 @@ void Fan::Carry::leave(Fan& f, const Fan& old, int j) {
 // cover until it lands. Returns where the ring will be.
 glm::vec2 Fan::Carry::relayout(Fan& f, const Fan& old) {
   World& w = f.world_;
-  // As far from the new home as it was from the old one (a fan pulled aside stays aside).
-  const glm::vec2 ring = old.world_.x(old.ring_) + f.params_.ring - old.params_.ring;
+  // As far from the new home as it was from the old one (a fan pulled aside
+  // stays aside), at the cover's angle: the anchors' goals, which are where
+  // old was flying the cover if it still is (the flight turns it a little
+  // on the way: the blades pull on it).
+  const glm::vec2 a0 = std::as_const(w).get<PointGoal>(f.anchor_[0]).goal;
+  const glm::vec2 a1 = std::as_const(w).get<PointGoal>(f.anchor_[1]).goal;
+  const glm::vec2 ring = a0 + f.params_.ring - old.params_.ring;
   std::vector<int> bodies{f.cover_body_};
   for (const Blade& b : f.blades_) {
     bodies.push_back(b.body);
@@ -184,14 +190,18 @@ glm::vec2 Fan::Carry::relayout(Fan& f, const Fan& old) {
   for (int body : bodies) {
     const ConstraintId id = rod_of(w, body);
     if (!w.valid(id)) continue;
-    const float to = w.get<Distance>(id).rest;
+    const float to = std::as_const(w).get<Distance>(id).rest;
     const int p = w.body(body).first;
     w.get<Distance>(id).rest = glm::length(w.x(p + 1) - w.x(p));
     w.morph(id, to, relayout_s);
   }
-  for (ConstraintId a : f.anchor_) w.enable(a, false);
   f.relayout_ = add_flight(w, f.cover_body_);
-  fly_body(w, f.relayout_, {ring, f.angle({Part::Kind::cover})}, relayout_s);
+  const Pose home{ring, direction_angle(a1 - a0)};
+  fly_body(w, f.relayout_, home, relayout_s);
+  for (int k = 0; k < 2; ++k) {  // where the cover will be (a reload before it lands flies on there)
+    w.get<PointGoal>(f.anchor_[k]).goal = w.posed(f.cover_body_, k, home);
+    w.enable(f.anchor_[k], false);
+  }
   return ring;
 }
 
@@ -199,7 +209,11 @@ void Fan::Carry::adopt(Fan& f, const Fan& old) {
   World& w = f.world_;
   f.size_ = old.size_;
   place(f, f.ring_, old, old.ring_);
-  for (int k = 0; k < 2; ++k) w.get<PointGoal>(f.anchor_[k]).goal = old.world_.get<PointGoal>(old.anchor_[k]).goal;
+  // The table's friction holds the cover where it is (no finger carries
+  // over), or where old was flying it to.
+  const bool flying_home = flying(old.world_, old.relayout_);
+  for (int k = 0; k < 2; ++k)
+    w.get<PointGoal>(f.anchor_[k]).goal = flying_home ? old.world_.get<PointGoal>(old.anchor_[k]).goal : w.x(f.ring_ + k);
   w.set_scalar(f.open_, old.open());
   w.get<ScalarGoal>(f.open_goal_).goal = old.world_.get<ScalarGoal>(old.open_goal_).goal;
   const int n = f.blade_count();
@@ -219,7 +233,7 @@ void Fan::Carry::adopt(Fan& f, const Fan& old) {
   }
   f.grid_ = old.grid_;
   f.locked_ = old.locked_;
-  const glm::vec2 ring = same_geometry(f.params_, old.params_) ? w.x(f.ring_) : relayout(f, old);
+  const glm::vec2 ring = same_geometry(f.params_, old.params_) && !flying_home ? w.x(f.ring_) : relayout(f, old);
   f.relink();
   const std::vector<float> at = slots(f, fresh);
   const float cover = f.angle({Part::Kind::cover});
@@ -232,8 +246,14 @@ void Fan::Carry::adopt(Fan& f, const Fan& old) {
       f.dock(i, f.params_.dock_s, f.slot_angle(i));
     }
   }
-  for (int j = 0; j < old.blade_count(); ++j)
-    if (!used[j]) leave(f, old, j);
+  const FanSnapshot was = old.snapshot();
+  for (int j = 0; j < old.blade_count(); ++j) {
+    if (used[j]) continue;
+    std::vector<int> bodies{old.blades_[j].body};
+    bodies.insert(bodies.end(), old.blades_[j].sub_body.begin(), old.blades_[j].sub_body.end());
+    leave(f, old, bodies, was.blades[static_cast<std::size_t>(j)]);
+  }
+  for (std::size_t k = 0; k < old.leaving_.size(); ++k) leave(f, old, old.leaving_[k].bodies, was.leaving[k]);
   f.relink();
   f.arm_breaks();
   f.capture_group(false);

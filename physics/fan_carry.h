@@ -24,7 +24,7 @@ struct Fan::Carry {
   static void fold_at_cover(Fan& f, int i);
   static std::vector<float> slots(const Fan& f, const std::vector<bool>& fresh);
   static void lay_in(Fan& f, int i, glm::vec2 ring, float angle, float seconds);
-  static void leave(Fan& f, const Fan& old, int j);
+  static void leave(Fan& f, const Fan& old, const std::vector<int>& bodies, BladeSnapshot look);
   static glm::vec2 relayout(Fan& f, const Fan& old);
 };
 

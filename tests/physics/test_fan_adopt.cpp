@@ -191,3 +191,28 @@ TEST_CASE("a reload into scene 0 ends the grid and the lock, and keeps the blade
   CHECK_FALSE(f.params().magic);
   CHECK(worst_turn(angles(tb.fan.snapshot()), angles(f.snapshot())) < 0.01f);
 }
+
+TEST_CASE("a second reload before the first has landed flies on to the same layout, and what was leaving still leaves", "[fan][reload]") {
+  Table tb;
+  visited(tb);
+  const FanSnapshot before = tb.fan.snapshot();
+  FanParams moved;
+  moved.ring += glm::vec2{150, 0};
+  Catalogue fewer = demo_catalogue();
+  fewer.categories.pop_back();
+  Fan f(tb.fan, fewer, moved);
+  f.advance_to(300'000);  // on the way
+  REQUIRE(f.snapshot().leaving.size() == 1);
+  const glm::vec2 mid = f.snapshot().cover.pivot;
+  CHECK(glm::length(mid - before.cover.pivot) > 10);
+  Fan g(f, fewer, moved);
+  CHECK(g.snapshot().cover.pivot == mid);
+  REQUIRE(g.snapshot().leaving.size() == 1);
+  CHECK(glm::length(g.snapshot().leaving[0].tip - f.snapshot().leaving[0].tip) < 0.01f);
+  std::int64_t t = 0;
+  settle(g, t);
+  REQUIRE(g.at_rest());
+  CHECK(glm::length(g.snapshot().cover.pivot - (before.cover.pivot + glm::vec2{150, 0})) < 1.0f);
+  CHECK(g.snapshot().leaving.empty());
+  CHECK(worst_turn(angles(before), angles(g.snapshot())) < 0.5f);
+}

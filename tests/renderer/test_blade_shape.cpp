@@ -3,6 +3,8 @@
 #include <catch2/catch.hpp>
 
 #include "renderer/blade_shape.h"
+#include "renderer/draw_list.h"
+#include "renderer/style.h"
 #include "tests/renderer/sample_fan.h"
 
 using namespace fandeck;
@@ -76,4 +78,18 @@ TEST_CASE("blade outline: a collapsed sub-blade is covered by its parent, a bloo
       *BladeShape::from(sample::blade(1, "", {1, 2, 3}, {100, 100}, 12, 270, 46), 0.34f);
   CHECK(parent.covers(collapsed, 1.0f));
   CHECK_FALSE(parent.covers(bloomed, 1.0f));
+}
+
+TEST_CASE("draw list: a blade a reload removed is drawn on top of the fan while it flies out, without a rivet") {
+  FanSnapshot fan;
+  fan.cover = sample::blade(-1, "Deck", {250, 248, 240}, {300, 300}, 180, 300, 60);
+  fan.blades.push_back(sample::blade(0, "Kept", {1, 2, 3}, {300, 300}, -60, 300, 60));
+  fan.order = {0, -1};
+  fan.leaving.push_back(sample::blade(1, "Gone", {4, 5, 6}, {320, 280}, -30, 300, 60));
+  fan.leaving.back().attached = false;
+  DrawList list;
+  list.build(fan, Style{});
+  REQUIRE(list.items().size() == 3);
+  CHECK(list.items().back().blade->label == "Gone");
+  CHECK(list.rivets().size() == 1);  // the kept blade's, on the ring
 }
