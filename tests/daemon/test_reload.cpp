@@ -126,7 +126,7 @@ TEST_CASE("a reload for a bigger screen flies the fan to its new layout, never j
   CHECK(after.locked);
 }
 
-TEST_CASE("ctl reload keeps the fan's lock, grid and blades, lays an added blade in, flies a removed one out, and a bad file keeps all") {
+TEST_CASE("ctl reload keeps the fan's lock, grid and blades, lays an added blade in, flies a removed one out, and a bad file by ctl or SIGHUP keeps all") {
   const std::string deck = "[catalogue]\ntitle = \"Deck\"\n";
   auto blade = [](const std::string& label) { return "[[catalogue.category]]\nlabel = \"" + label + "\"\ncolour = \"#1f4e9c\"\n"; };
   const std::string three = deck + blade("Blues") + blade("Greens") + blade("Greys");
@@ -171,6 +171,15 @@ TEST_CASE("ctl reload keeps the fan's lock, grid and blades, lays an added blade
   const json kept = fan();
   write("[fan]\nlock_stiffness = \"hard\"\n");
   CHECK_THAT(fandeck::test::ask(d.sock, "reload"), Catch::Contains(R"("ok":false)"));
+  now = fan();
+  CHECK(now["grid"] == true);
+  CHECK(now["locked"] == true);
+  CHECK(now["blades"].size() == 3);
+  CHECK(worst_turn(angles(kept), angles(now)) < 0.5f);
+  // The same by SIGHUP (systemctl reload).
+  kill(d.pid, SIGHUP);
+  CHECK(d.notify->wait_for("RELOADING=1"));
+  CHECK(d.notify->wait_for("READY=1"));
   now = fan();
   CHECK(now["grid"] == true);
   CHECK(now["locked"] == true);

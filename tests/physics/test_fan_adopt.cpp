@@ -53,8 +53,9 @@ int index_of(const Fan& f, const std::string& label) {
   return -1;
 }
 
+// At least half a second (right after an intent nothing has moved yet: at rest), then until at rest.
 void settle(Fan& f, std::int64_t& t) {
-  for (int k = 0; k < 100 && !f.at_rest(); ++k) f.advance_to(t += 100'000);
+  for (int k = 0; k < 100 && (k < 5 || !f.at_rest()); ++k) f.advance_to(t += 100'000);
 }
 
 }  // namespace
@@ -215,4 +216,39 @@ TEST_CASE("a second reload before the first has landed flies on to the same layo
   CHECK(glm::length(g.snapshot().cover.pivot - (before.cover.pivot + glm::vec2{150, 0})) < 1.0f);
   CHECK(g.snapshot().leaving.empty());
   CHECK(worst_turn(angles(before), angles(g.snapshot())) < 0.5f);
+}
+
+TEST_CASE("a reload keeps a torn-off blade loose where it lies, and lays a new blade into the grid's cells", "[fan][reload]") {
+  Table tb;
+  tb.fan.resize(1600, 1000, tb.t);
+  tb.run(1);
+  REQUIRE(tb.fan.finger_begin(9, {Part::Kind::cover}, tb.on({Part::Kind::cover}, 0.5f), tb.t));
+  const glm::vec2 g = tb.on({Part::Kind::blade, 6}, 0.9f), out = glm::normalize(g - tb.ring());
+  tb.drag(1, {Part::Kind::blade, 6}, [&](float u) { return g + 300 * u * out; }, 0.4);
+  tb.fan.finger_end(9, tb.on({Part::Kind::cover}, 0.5f), {0, 0}, tb.t);
+  tb.run(2);
+  REQUIRE_FALSE(tb.fan.attached(6));
+  const glm::vec2 lies = tb.fan.snapshot().blades[6].pivot;
+  Catalogue more = demo_catalogue();
+  more.categories.push_back(Category{"Teal", {0, 128, 128}, {}});
+  Fan f(tb.fan, more, {});
+  CHECK_FALSE(f.attached(6));
+  CHECK(f.snapshot().blades[6].pivot == lies);
+  std::int64_t t = 0;
+  settle(f, t);
+  CHECK_FALSE(f.attached(6));
+  CHECK(glm::length(f.snapshot().blades[6].pivot - lies) < 1.0f);
+  CHECK(f.attached(12));  // the new one, laid in after the last
+  // In the grid, a new blade flies from the cover to a cell of its own.
+  REQUIRE(f.set_grid(true, t));
+  settle(f, t);
+  more.categories.push_back(Category{"Olive", {128, 128, 0}, {}});
+  Fan h(f, more, {});
+  const glm::vec2 cover = h.snapshot().cover.pivot;
+  settle(h, t);
+  REQUIRE(h.at_rest());
+  const FanSnapshot s = h.snapshot();
+  CHECK(h.grid());
+  CHECK(glm::length(s.blades[13].pivot - cover) > 100);
+  for (int i = 0; i < 13; ++i) CHECK(glm::length(s.blades[13].pivot - s.blades[i].pivot) > 30);
 }
