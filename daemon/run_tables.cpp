@@ -125,10 +125,14 @@ void Tables::apply(const Config& config) {
 
 void Tables::configure(std::size_t i, const Config& config) {
   Slot& s = slots_[i];
-  if (s.table)
+  if (s.table) {
+    // A reload ends a pass of the attract loop as leaving it does: home,
+    // no recorded finger left on a fan the reload would otherwise keep.
+    if (s.attract && s.attract->mode() == Mode::attract) s.table->go_home();
     s.table->reconfigure(options(config, s.output));  // keeps its on_gesture
-  else
+  } else {
     s.table = std::make_unique<Table>(options(config, s.output));
+  }
   s.attract = attract(config.kiosk);
   s.tuio = tuio(config.tuio, i);
 }

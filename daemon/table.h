@@ -63,7 +63,7 @@ class Table {
 
   // The logical screen's new size. The fan keeps its blades where they are
   // (the grid re-flows); the next fan built (go_home, the attract loop) is
-  // laid out for the new size.
+  // laid out for the new size, and a reload flies this one there.
   void resize(int width, int height);
   const TableOptions& options() const { return options_; }
   // A panel position (normalised) on the upright screen, normalised: through

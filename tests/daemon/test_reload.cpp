@@ -186,3 +186,18 @@ TEST_CASE("ctl reload keeps the fan's lock, grid and blades, lays an added blade
   CHECK(now["blades"].size() == 3);
   CHECK(worst_turn(angles(kept), angles(now)) < 0.5f);
 }
+
+TEST_CASE("a reload during the attract loop ends its pass as leaving it does: the fan back home, at rest, no recorded finger left") {
+  fandeck::test::Daemon d("reload-attract", "[kiosk]\nattract_after_s = 1.0\n");
+  REQUIRE(d.ready);
+  const json home = json::parse(fandeck::test::ask(d.sock, "state"));
+  REQUIRE(home["tables"][0]["mode"] == "live");
+  // Playing the tour, which moves and turns the fan.
+  REQUIRE(d.wait_reply([](const json& r) { return r["tables"][0]["mode"] == "attract" && r["tables"][0]["at_rest"] == false; }));
+  std::ofstream(d.config) << "[display]\nwidth = 640\nheight = 400\nfullscreen = false\n[kiosk]\nattract_after_s = 0.0\n";
+  REQUIRE(fandeck::test::ask(d.sock, "reload") == R"({"ok":true})");
+  REQUIRE(d.wait_reply([](const json& r) { return r["tables"][0]["mode"] == "live" && r["tables"][0]["at_rest"] == true; }));
+  const json now = json::parse(fandeck::test::ask(d.sock, "state"))["state"]["fan"];
+  CHECK(now["cover"] == home["state"]["fan"]["cover"]);
+  CHECK(angles(now) == angles(home["state"]["fan"]));
+}
