@@ -107,7 +107,7 @@ void Fan::declare() {
                            Stiffness::rigid(), rule(Rule::spacing, i));
   }
   for (int i = 0; i < n; ++i) {  // sub-blades: the same, by their bloom
-    const Blade& b = blades_[i];
+    Blade& b = blades_[i];
     int r0 = b.pivot;
     float further = std::max(P.sub_first_deg - P.sub_open_deg, 0.0f);  // the first, from its blade
     for (int sb : b.sub_body) {
@@ -116,8 +116,8 @@ void Fan::declare() {
       AngleRange hi = ordering(range(q, q + 1, -0.5f * kPi, rad(P.closed_deg), b.bloom, 0,
                                      rad(P.sub_max_deg + further - P.closed_deg)));
       lo.r0 = hi.r0 = r0, lo.r1 = hi.r1 = r0 + 1;
-      world_.add(lo, Stiffness::rigid(), rule(Rule::ordered));
-      world_.add(hi, Stiffness::rigid(), rule(Rule::blooming, i));
+      b.sub_order.push_back(world_.add(lo, Stiffness::rigid(), rule(Rule::ordered)));
+      b.sub_order.push_back(world_.add(hi, Stiffness::rigid(), rule(Rule::blooming, i)));
       r0 = q, further = 0;
     }
   }
@@ -204,15 +204,10 @@ bool Fan::finger_begin(int id, Part part, glm::vec2 p, std::int64_t t_us) {
   if (free == fingers_.end() || !grip(world_, free->grip, a, b, p, p, hinged)) return false;
   free->id = id, free->part = part;
   world_.conditions_changed();  // held, cover fingers, locked
-  // Super strength: a gripped blade swings about its hinge with a heavy tip,
-  // so the ordering pushes its neighbours out of the way, not it.
-  if (hinged && magic_) world_.set_inverse_mass(b, 0.02f * world_.inverse_mass(b));
   reorient(-1, t_us);  // the user takes over
   if (part.kind == Part::Kind::blade && blades_[part.blade].docking) land_all(part.blade);  // caught in flight
-  if (part.kind == Part::Kind::cover) {
-    if (cover_fingers() == 2 && magic_ && !locked_) capture_lock();
-    relink();
-  }
+  if (part.kind == Part::Kind::cover && cover_fingers() == 2 && magic_ && !locked_) capture_lock();
+  relink();
   arm_breaks();
   return true;
 }
@@ -238,12 +233,10 @@ void Fan::finger_move(int id, glm::vec2 p, std::int64_t t_us) {
 
 void Fan::let_go(Finger& f, glm::vec2 v) {
   const Part part = f.part;
-  if (part.kind != Part::Kind::cover)
-    world_.set_inverse_mass(particles(part)[1],
-                            part.kind == Part::Kind::blade ? params_.blade_inverse_mass : params_.sub_inverse_mass);
   release_grip(world_, f.grip, finite(v) ? v : glm::vec2{0, 0});
   f.id = -1;
   world_.conditions_changed();
+  relink();
   arm_breaks();
   if (part.kind == Part::Kind::cover && cover_fingers() == 0) after_cover_release();
   if (part.kind != Part::Kind::cover) capture_group(false);  // the new grouping
@@ -251,7 +244,7 @@ void Fan::let_go(Finger& f, glm::vec2 v) {
 
 void Fan::after_cover_release() {
   world_.get<ScalarGoal>(open_goal_).goal = open() >= 0.5f ? 1.0f : 0.0f;  // drift the rest of the way
-  for (int k = 0; k < 2; ++k) world_.get<PointGoal>(anchor_[k]).goal = world_.x(ring_ + k);
+  anchor_here();
   capture_group(spacing());  // evenly, where the spacing will put them; else where they are
   relink();
   arm_breaks();
@@ -311,7 +304,7 @@ bool Fan::reorient(int i, std::int64_t t_us) {
     reorient_ = -1;
     world_.conditions_changed();
     if (was) {  // the fan stays as turned
-      for (int k = 0; k < 2; ++k) world_.get<PointGoal>(anchor_[k]).goal = world_.x(ring_ + k);
+      anchor_here();
       capture_group(false);
     }
     return true;
@@ -357,6 +350,7 @@ void Fan::resize(float width, float height, std::int64_t t_us) {
   if (!(width > 0 && height > 0 && std::isfinite(width) && std::isfinite(height))) return;
   size_ = {width, height};
   place_cells();  // the grid re-flows, the edges move
+  if (cover_fingers() == 0 && reorient_ < 0) anchor_here();  // a smaller screen keeps the rivet on it
 }
 
 void Fan::tap(Part part, std::int64_t t_us) {  // toggle a drift goal: open state or bloom

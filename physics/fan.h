@@ -127,6 +127,7 @@ class Fan {
     float grid_rel = 0;  // angle from the cover before the grid (undo)
     int bloomed_at = 0;  // the count of blooms when it last bloomed: the latest is drawn on top
     std::vector<int> sub_body;
+    std::vector<ConstraintId> sub_order;  // each sub-blade's ordering pair (min, max gap), in order
   };
   struct Finger { int id = -1; Part part; ConstraintId grip; };  // id -1: free slot
 
@@ -140,6 +141,7 @@ class Fan {
   bool seated(int b) const { return world_.enabled(blades_[b].hinge); }
   bool spacing() const;
   void relink();
+  void weigh_held();
   void arm_breaks();
   void seat(int b, bool on);
   void torn(int b);
@@ -147,6 +149,7 @@ class Fan {
   void land_all(int b);
   void let_go(Finger& f, glm::vec2 velocity);
   void after_cover_release();
+  void anchor_here();
   void on_step();
   void capture_lock();
   void capture_group(bool even);
@@ -157,7 +160,7 @@ class Fan {
   Pose cell(int b) const;
   Finger* finger(int id);
   int cover_fingers() const;
-  bool held(int blade) const;  // a finger on the blade itself
+  bool held(Part part) const;  // a finger on that part itself
 
   Catalogue cat_;
   FanParams params_;

@@ -4,6 +4,7 @@
 #include <utility>
 #include <vector>
 
+#include <glm/common.hpp>
 #include <glm/geometric.hpp>
 
 #include "physics/angle.h"
@@ -20,8 +21,8 @@ int Fan::cover_fingers() const {
   return static_cast<int>(std::count_if(fingers_.begin(), fingers_.end(), on));
 }
 
-bool Fan::held(int i) const {
-  auto on = [i](const Finger& f) { return f.id >= 0 && f.part == Part{Part::Kind::blade, i}; };
+bool Fan::held(Part part) const {
+  auto on = [part](const Finger& f) { return f.id >= 0 && f.part == part; };
   return std::any_of(fingers_.begin(), fingers_.end(), on);
 }
 
@@ -43,7 +44,7 @@ bool Fan::holds(Rule r, int i) const {
     case Rule::ordered: return magic_ && (i < 0 || seated(i));
     case Rule::spacing: return magic_ && seated(i) && spacing();
     case Rule::grouped:
-      return magic_ && seated(i) && !spacing() && !locked() && !grid_ && reorient_ < 0 && !held(i);
+      return magic_ && seated(i) && !spacing() && !locked() && !grid_ && reorient_ < 0 && !held({Part::Kind::blade, i});
     case Rule::locked: return locked() && seated(i);
     case Rule::turning: return reorient_ >= 0 && (i < 0 || seated(i));
     // A flight home may leave the screen; in the grid the pull to its cell
@@ -100,6 +101,33 @@ void Fan::relink() {
     s.hi = kTwoPi - rad(params_.min_deg) * static_cast<float>(after++);
     s.lo_per_scalar = rad(params_.min_deg) * static_cast<float>(rank - after + 2);
   }
+  weigh_held();
+}
+
+// Super strength in the ordering: a held blade or sub-blade pushes its
+// neighbours aside (see AngleRange::held_q). The cover is never held here.
+void Fan::weigh_held() {
+  auto weigh = [this](ConstraintId id, bool q, bool r) {
+    const AngleRange& o = std::as_const(world_).get<AngleRange>(id);  // read first: an edit wakes
+    if (o.held_q == q && o.held_r == r) return;
+    AngleRange& e = world_.get<AngleRange>(id);
+    e.held_q = q, e.held_r = r;
+  };
+  bool before = false;  // the previous attached blade
+  for (int i = 0; i < blade_count(); ++i) {
+    const Blade& b = blades_[i];
+    const bool mine = held({Part::Kind::blade, i});
+    if (seated(i)) {
+      weigh(b.gap_min, mine, before), weigh(b.gap_max, mine, before), weigh(b.span, mine, false);
+      before = mine;
+    }
+    bool up = mine;  // the sub-blade before, or the blade itself
+    for (std::size_t k = 0; 2 * k + 1 < b.sub_order.size(); ++k) {
+      const bool sub = held({Part::Kind::sub_blade, i, static_cast<int>(k)});
+      weigh(b.sub_order[2 * k], sub, up), weigh(b.sub_order[2 * k + 1], sub, up);
+      up = sub;
+    }
+  }
 }
 
 // Grouping: each attached blade's goal is the angle it is at now (the
@@ -139,6 +167,16 @@ void Fan::capture_lock() {
     aim(blades_[i].lock, wrapped_difference(angle({Part::Kind::blade, i}), cover));
 }
 
+// Table friction holds the cover where it was left, but never with its rivet
+// off the screen (half a blade's width in): a cover dragged by its far end
+// to the edge leaves the rivet outside, and a fan left there can be pushed
+// out of reach. Let go there, it slides back in, turned as it was.
+void Fan::anchor_here() {
+  const float m = 0.5f * params_.blade_width;
+  const glm::vec2 x = world_.x(ring_), in = glm::clamp(x, glm::vec2{m, m}, glm::max(size_ - m, glm::vec2{m, m})) - x;
+  for (int k = 0; k < 2; ++k) world_.get<PointGoal>(anchor_[k]).goal = world_.x(ring_ + k) + in;
+}
+
 void Fan::aim(ConstraintId id, float angle) {  // an angle spring's goal
   AngleRange& r = world_.get<AngleRange>(id);
   r.lo = r.hi = angle;
@@ -153,6 +191,13 @@ void Fan::arm_breaks() {
     const bool pulled = cover && std::any_of(fingers_.begin(), fingers_.end(), pulls);
     Hinge& h = world_.get<Hinge>(blades_[i].hinge);
     if (h.break_px != (pulled ? params_.detach_px : 0.0f)) h.break_px = pulled ? params_.detach_px : 0.0f;
+    // Only a pull that can tear tugs at the hinge; any other swings the blade.
+    for (const Finger& f : fingers_) {
+      if (!pulls(f)) continue;
+      Grab& g = world_.get<Grab>(f.grip);
+      const GrabHold hold = g.hold == GrabHold::free ? GrabHold::free : pulled ? GrabHold::tug : GrabHold::swing;
+      if (g.hold != hold) g.hold = hold;
+    }
   }
 }
 
@@ -169,10 +214,7 @@ void Fan::torn(int i) {
   Blade& b = blades_[i];
   b.was_seated = b.strayed = false;
   for (Finger& f : fingers_)
-    if (f.id >= 0 && f.part == Part{Part::Kind::blade, i}) {
-      world_.set_inverse_mass(b.tip, params_.blade_inverse_mass);
-      world_.get<Grab>(f.grip).hinged = false;
-    }
+    if (f.id >= 0 && f.part == Part{Part::Kind::blade, i}) world_.get<Grab>(f.grip).hold = GrabHold::free;
   const glm::vec2 d = world_.x(b.pivot) - world_.x(ring_);
   if (glm::length(d) > 0)
     world_.set_body_velocity(cover_body_, world_.velocity(ring_) + params_.jerk_px_s * glm::normalize(d));

@@ -25,7 +25,7 @@ bool grip(World& w, ConstraintId slot, int a, int b, glm::vec2 touch, glm::vec2 
   g.b = b;
   g.t = 0;
   g.offset = 0;
-  g.hinged = false;
+  g.hold = GrabHold::free;
   const glm::vec2 d = w.x(b) - w.x(a);
   const float l2 = glm::dot(d, d);
   if (a != b && l2 > 1e-12f) {
@@ -34,7 +34,7 @@ bool grip(World& w, ConstraintId slot, int a, int b, glm::vec2 touch, glm::vec2 
   }
   // A grip at a pinned or hinged point cannot turn anything: slide to where it can.
   if ((w.inverse_mass(a) == 0 || hinged) && a != b) g.t = std::max(g.t, 0.05f);
-  g.hinged = hinged && a != b;
+  g.hold = hinged && a != b ? GrabHold::swing : GrabHold::free;
   g.target = finger;
   g.head.enabled = true;
   return true;
@@ -62,7 +62,7 @@ void release_grip(World& w, ConstraintId slot, glm::vec2 velocity) {
   g.head.enabled = false;
   if (!finite(velocity)) return;
   const float t = g.t, s = 1 - t;
-  const float wa = g.hinged ? 0 : w.inverse_mass(g.a), wb = g.b != g.a ? w.inverse_mass(g.b) : 0;
+  const float wa = g.hold != GrabHold::free ? 0 : w.inverse_mass(g.a), wb = g.b != g.a ? w.inverse_mass(g.b) : 0;
   const float W = wa * s * s + wb * t * t;
   if (!(W > 1e-12f)) return;
   const glm::vec2 va = w.velocity(g.a), vb = w.velocity(g.b);

@@ -22,7 +22,8 @@ ConstraintId add_grip(World& w, Stiffness s = grip_strength(), int condition = -
 // Grip segment a->b (a pivot and a tip; a == b for a single particle) at the
 // touch point (projected onto the segment, the normal offset kept), and
 // start following `finger`. `hinged`: a is held by a hinge, so only b moves
-// (the blade swings about it). False (and nothing gripped) on bad input.
+// (the blade swings about it; GrabHold::swing, which its owner may make a
+// tug). False (and nothing gripped) on bad input.
 bool grip(World& w, ConstraintId slot, int a, int b, glm::vec2 touch, glm::vec2 finger,
           bool hinged = false);
 void move_grip(World& w, ConstraintId slot, glm::vec2 finger);

@@ -16,6 +16,9 @@
 
 namespace fandeck {
 
+// How much of an ordering push a held segment's tip takes (super strength).
+constexpr float kHeldShare = 0.02f;
+
 struct AngleRange {
   static constexpr const char* kName = "AngleRange";
   std::int32_t p = 0, q = 0, r0 = -1, r1 = -1;
@@ -32,6 +35,12 @@ struct AngleRange {
   // p and r0 sit on hinges: turn the segments about them (move q and r1 only),
   // rather than waste half of each correction on a pivot the hinge pulls back.
   bool hinged = false;
+  // A finger holds segment p->q (held_q) or r0->r1 (held_r): super strength.
+  // To the ordering the held one weighs 50x its mass, so a push goes to its
+  // neighbour, not back into the finger. (Only here: to its own rod and
+  // hinge it keeps its mass; a heavy tip there levers the pivot off the
+  // rivet, and the hinge's pull back fed the grip's next correction.)
+  bool held_q = false, held_r = false;
   // Derived from lo / hi by prepare() (the World calls it after every add or
   // edit): mid-range direction and half-width, so the solver tests
   // containment with products only, and the bounds' directions to measure a
@@ -146,6 +155,8 @@ inline void project(AngleRange& c, const Solve& s) {
   const glm::vec2 gr = perp(rv) * ir;
   float wp = c.hinged ? 0 : w[c.p], wq = w[c.q];
   float wr0 = c.r0 < 0 || c.hinged ? 0 : w[c.r0], wr1 = c.r0 < 0 ? 0 : w[c.r1];
+  if (c.held_q) wq *= kHeldShare;
+  if (c.held_r) wr1 *= kHeldShare;
   const float ws = c.scalar < 0 || !c.push_scalar ? 0 : s.sw[c.scalar];
   const float Wu = (wp + wq) * iu, Wr = (wr0 + wr1) * ir;
   float W = Wu + Wr + ws * gs * gs;

@@ -5,16 +5,26 @@
 
 #include <cmath>
 
+#include "physics/angle.h"
 #include "physics/constraint.h"
 
 namespace fandeck {
+
+// How a grip moves its segment. On a hinge (a sits on it) only b moves:
+// `swing` turns the segment about a until the gripped point lies on the line
+// from a to the finger (the finger slides along the blade, as on a real fan
+// deck); `tug` pulls the gripped point onto the finger outright, so a pull
+// away from the hinge strains it (through the segment's own rod) until it
+// tears. A tug's reach is 1/t of the pull: near the hinge, with nothing to
+// tear, its fight with the rod and the hinge grows each sweep.
+enum class GrabHold : std::uint8_t { free, swing, tug };
 
 struct Grab {
   static constexpr const char* kName = "Grab";
   std::int32_t a = 0, b = 0;
   float t = 0, offset = 0;
   glm::vec2 target{0, 0};
-  bool hinged = false;  // a sits on a hinge: swing the segment about it, move only b
+  GrabHold hold = GrabHold::free;
   ConstraintHead head{};  // last, so designated initialisers can skip it
 };
 
@@ -33,18 +43,48 @@ void links(const Grab& c, const Extent&, V&& v) {
   v.particle(c.a), v.particle(c.b);
 }
 
-inline void project(Grab& c, const Solve& s) {
-  glm::vec2* x = s.x;
+// The grip point now: a + t (b - a) + offset * unit normal.
+inline glm::vec2 grab_point(const Grab& c, const glm::vec2* x) {
   const float t = c.t, u = 1 - t;
-  const float wa = c.hinged ? 0 : s.w[c.a], wb = c.b != c.a ? s.w[c.b] : 0;
-  const float W = wa * u * u + wb * t * t;
-  if (!(W > 1e-12f)) return;
   glm::vec2 m = u * x[c.a] + t * x[c.b];
   if (c.offset != 0) {
     const glm::vec2 d = x[c.b] - x[c.a];
     const float l2 = d.x * d.x + d.y * d.y;
     if (l2 > 1e-12f) m += (c.offset / std::sqrt(l2)) * glm::vec2{-d.y, d.x};
   }
+  return m;
+}
+
+// A swing: one row, the arc at the grip's radius r still to turn, moved
+// through b (reach r / |b - a|), so the correction is bounded by the angle
+// whatever the radius.
+inline void project_swing(Grab& c, const Solve& s, glm::vec2 m) {
+  glm::vec2* x = s.x;
+  const glm::vec2 d = x[c.b] - x[c.a], r = m - x[c.a], g = c.target - x[c.a];
+  const float L = std::sqrt(d.x * d.x + d.y * d.y), rm = std::sqrt(r.x * r.x + r.y * r.y);
+  const float wb = s.w[c.b];
+  if (!(L > 1e-6f) || !(rm > 1e-6f) || !(wb > 0) || !(g.x * g.x + g.y * g.y > 1e-12f)) return;
+  const float reach = rm / L, W = wb * reach * reach;
+  const glm::vec2 side = perp(d) / L;  // where b goes as the segment turns
+  const float C = -rm * std::atan2(cross(r, g), r.x * g.x + r.y * g.y);
+  const StiffnessCoeffs& k = s.k[c.head.stiffness];
+  float dC = 0;
+  if (k.gamma != 0) {
+    const glm::vec2 v = x[c.b] - s.xp[c.b];
+    dC = reach * (v.x * side.x + v.y * side.y);
+  }
+  const float dl = row(k, C, W, c.head.lambda, dC);
+  x[c.b] += (wb * reach * dl) * side;
+}
+
+inline void project(Grab& c, const Solve& s) {
+  glm::vec2* x = s.x;
+  const glm::vec2 m = grab_point(c, x);
+  if (c.hold == GrabHold::swing && c.b != c.a) return project_swing(c, s, m);
+  const float t = c.t, u = 1 - t;
+  const float wa = c.hold != GrabHold::free ? 0 : s.w[c.a], wb = c.b != c.a ? s.w[c.b] : 0;
+  const float W = wa * u * u + wb * t * t;
+  if (!(W > 1e-12f)) return;
   const glm::vec2 C = m - c.target;
   const StiffnessCoeffs& k = s.k[c.head.stiffness];
   glm::vec2 v{0, 0};

@@ -127,3 +127,69 @@ TEST_CASE("turning the grid on with the fan's ring off the screen's edge brings 
     }
   }
 }
+
+// bench-soak --seed 2 at t~7734.9 s: two fingers of a lock, both clamped to
+// the same point on the screen's right edge, land on a blade near its side
+// (0.3 of the way out, 37 px off its axis); the drag's first move asks the
+// grip point 15 px sideways and 6 px outward, and within one step the
+// kinetic energy goes from 0.03 to 1e10: the fan flies off the screen.
+TEST_CASE("a blade dragged by a grip near its side, pulled outward as well as round, swings without flying off",
+          "[fan][rest][grip]") {
+  FanParams p;  // the soak's 1920x1080 sizes, as above
+  p.blade_length = 421.2f, p.blade_width = 84.24f, p.sub_length = 238.7f, p.sub_width = 56.16f;
+  p.ring = {1816, -84}, p.cover_deg = 5.1f;
+  Fan fan(demo_catalogue(), p);
+  Clock clock{fan};
+  fan.resize(1920, 1080, clock.t);
+  clock.run(3);
+  REQUIRE(fan.at_rest());
+  const auto [a, b] = fan.particles({Part::Kind::blade, 2});
+  const glm::vec2 xa = fan.world().x(a), d = fan.world().x(b) - xa;
+  const glm::vec2 n = glm::vec2{-d.y, d.x} / glm::length(d);
+  glm::vec2 at = xa + 0.303f * d + 36.8f * n;
+  REQUIRE(fan.finger_begin(1, {Part::Kind::blade, 2}, at, clock.t));
+  at += glm::vec2{-0.4f, 15.7f};
+  double worst = 0;
+  for (int k = 0; k < 60; ++k) {
+    clock.t += 12'346;
+    fan.finger_move(1, at, clock.t);
+    at += glm::vec2{0, 1.45f};
+    worst = std::max(worst, fan.world().kinetic_energy());
+  }
+  INFO("peak kinetic energy " << worst);
+  CHECK(worst < 1e9);  // a swing as fast as the finger's first jump: 4e7; flying off: 7e10
+  CHECK(glm::length(fan.world().x(a) - xa) < 10);  // still on its rivet (a spring)
+  fan.finger_end(1, at, {0, 0}, clock.t);
+  clock.run(10);
+  CHECK(fan.at_rest());
+}
+
+// bench-soak --seed 3: a cover dragged by its far end to the screen's edge
+// leaves the rivet outside it, and table friction held it there; pushed on,
+// the fan ended 560 px below the screen, all of it out of reach.
+TEST_CASE("a cover let go with its rivet off the screen slides back until the rivet is on it, turned as it was",
+          "[fan][rest][edge]") {
+  FanParams p;  // the soak's 1920x1080 sizes, as above
+  p.blade_length = 421.2f, p.blade_width = 84.24f, p.sub_length = 238.7f, p.sub_width = 56.16f;
+  p.ring = {900, 700}, p.cover_deg = -90;  // the cover points up
+  Fan fan(demo_catalogue(), p);
+  Clock clock{fan};
+  fan.resize(1920, 1080, clock.t);
+  clock.run(3);
+  const auto [a, b] = fan.particles({Part::Kind::cover});
+  glm::vec2 at = fan.world().x(a) + 0.9f * (fan.world().x(b) - fan.world().x(a));
+  REQUIRE(fan.finger_begin(1, {Part::Kind::cover}, at, clock.t));
+  for (int k = 0; k < 60; ++k) {  // straight down to the bottom edge
+    clock.t += 8333;
+    at.y = std::min(at.y + 15, 1079.0f);
+    fan.finger_move(1, at, clock.t);
+  }
+  clock.run(0.3);
+  REQUIRE(fan.world().x(a).y > 1080);  // the rivet is off the screen
+  const float turned = fan.angle({Part::Kind::cover});
+  fan.finger_end(1, at, {0, 0}, clock.t);
+  clock.run(5);
+  CHECK(fan.world().x(a).y <= 1080 - 0.5f * p.blade_width + 1);
+  CHECK(fan.angle({Part::Kind::cover}) == Approx(turned).margin(0.05));
+  CHECK(fan.at_rest());
+}
