@@ -9,6 +9,7 @@ add_library(fandeck_physics STATIC
   magic.cpp
   fan.cpp
   fan_adopt.cpp
+  fan_flight.cpp
   fan_layout.cpp
   fan_rules.cpp
   catalogue.cpp

@@ -267,24 +267,6 @@ void Fan::finger_end(int id, glm::vec2 p, glm::vec2 v, std::int64_t t_us) {
   if (shot.capture) dock(part.blade, static_cast<float>(shot.arrive_s), slot_angle(part.blade));
 }
 
-// Telekinesis by deadline from where (and how fast) the blade is now.
-void Fan::dock(int i, float seconds, float angle) {
-  Blade& b = blades_[i];
-  b.docking = true;
-  world_.conditions_changed();  // loose
-  fly_body(world_, b.flight, {world_.x(ring_), angle}, seconds);
-  const glm::vec2 hinge = world_.x(ring_) + sub_hinge() * params_.blade_length * unit_at(angle);
-  for (const Flight& f : b.sub_flight) fly_body(world_, f, {hinge, angle}, seconds);
-}
-
-void Fan::land_all(int i) {
-  Blade& b = blades_[i];
-  land(world_, b.flight);
-  for (const Flight& f : b.sub_flight) land(world_, f);
-  b.docking = false;
-  world_.conditions_changed();
-}
-
 bool Fan::set_lock(bool on, std::int64_t t_us) {
   advance_to(t_us);
   if (!magic_) return false;
@@ -383,22 +365,6 @@ bool Fan::set_magic(bool on, std::int64_t t_us) {
 
 void Fan::advance_to(std::int64_t t_us) {
   world_.advance_to_us(t_us, [this] { on_step(); });
-}
-
-// After each step: a hinge that broke is a blade torn off; a docking blade
-// that arrived is seated on the ring.
-void Fan::on_step() {
-  Carry::step(*this);
-  for (int i = 0; i < blade_count(); ++i) {
-    Blade& b = blades_[i];
-    if (b.was_seated && !seated(i)) torn(i);
-    if (b.docking && arrived(world_, b.flight)) {
-      land_all(i);
-      seat(i, true);
-      relink();
-      capture_group(false);
-    }
-  }
 }
 
 bool Fan::at_rest() const {

@@ -1,0 +1,44 @@
+// Fan: flights home. A blade docks by telekinesis from where (and how fast)
+// it is, lands when it arrives; each step reads what the last one set off
+// (a hinge that broke, a flight that arrived).
+#include "physics/angle.h"
+#include "physics/fan.h"
+#include "physics/fan_carry.h"
+
+namespace fandeck {
+
+// Telekinesis by deadline from where (and how fast) the blade is now.
+void Fan::dock(int i, float seconds, float angle) {
+  Blade& b = blades_[i];
+  b.docking = true;
+  world_.conditions_changed();  // loose
+  fly_body(world_, b.flight, {world_.x(ring_), angle}, seconds);
+  const glm::vec2 hinge = world_.x(ring_) + sub_hinge() * params_.blade_length * unit_at(angle);
+  for (const Flight& f : b.sub_flight) fly_body(world_, f, {hinge, angle}, seconds);
+}
+
+void Fan::land_all(int i) {
+  Blade& b = blades_[i];
+  land(world_, b.flight);
+  for (const Flight& f : b.sub_flight) land(world_, f);
+  b.docking = false;
+  world_.conditions_changed();
+}
+
+// After each step: a hinge that broke is a blade torn off; a docking blade
+// that arrived is seated on the ring.
+void Fan::on_step() {
+  Carry::step(*this);
+  for (int i = 0; i < blade_count(); ++i) {
+    Blade& b = blades_[i];
+    if (b.was_seated && !seated(i)) torn(i);
+    if (b.docking && arrived(world_, b.flight)) {
+      land_all(i);
+      seat(i, true);
+      relink();
+      capture_group(false);
+    }
+  }
+}
+
+}  // namespace fandeck
