@@ -13,6 +13,7 @@
 #include "daemon/recording.h"
 #include "daemon/settings.h"
 #include "daemon/table.h"
+#include "physics/angle.h"
 #include "tests/tools/touch_panel.h"
 
 using namespace fandeck;
@@ -61,8 +62,10 @@ TEST_CASE("binding: a drag on a blade grabs it and the grabbed point follows the
     h.frames(8);
   }
   h.frames(100);
-  // The grabbed point (90 % along blade 6) is within a few px of the finger.
-  CHECK(glm::length(h.on_blade(6, 0.9f) - to) < 6.0f);
+  // The blade swings about its rivet to lie under the finger (which slides
+  // along it, as on a real fan deck): the finger is on the blade's axis.
+  const BladeSnapshot b = h.table.snapshot().blades[6];
+  CHECK(segment_distance(to, b.pivot, b.tip) < 6.0f);
   h.fingers.clear();
   h.frames(100);
 }
