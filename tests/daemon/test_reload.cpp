@@ -10,6 +10,7 @@
 
 #include <glm/geometric.hpp>
 
+#include "tests/physics/fan_angles.h"
 #include "daemon/config.h"
 #include "daemon/settings.h"
 #include "daemon/table.h"
@@ -30,18 +31,8 @@ void visit(Table& t) {
   REQUIRE(t.at_rest());
 }
 
-std::map<std::string, float> angles(const FanSnapshot& s) {
-  std::map<std::string, float> m;
-  for (const BladeSnapshot& b : s.blades) m[b.label] = b.angle_deg;
-  return m;
-}
-
-float worst_turn(const std::map<std::string, float>& before, const std::map<std::string, float>& after) {
-  float worst = 0;
-  for (const auto& [label, a] : after)
-    if (before.count(label)) worst = std::max(worst, std::abs(std::remainder(a - before.at(label), 360.0f)));
-  return worst;
-}
+using test::angles;
+using test::worst_turn;
 
 std::map<std::string, float> angles(const json& fan) {
   std::map<std::string, float> m;

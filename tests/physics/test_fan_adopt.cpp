@@ -9,6 +9,7 @@
 
 #include <glm/geometric.hpp>
 
+#include "tests/physics/fan_angles.h"
 #include "physics/angle.h"
 #include "physics/fan.h"
 #include "tests/physics/fan_table.h"
@@ -32,19 +33,8 @@ void visited(Table& tb) {
   REQUIRE(tb.fan.at_rest());
 }
 
-// Label -> blade angle (degrees) of the catalogue's blades.
-std::map<std::string, float> angles(const FanSnapshot& s) {
-  std::map<std::string, float> m;
-  for (const BladeSnapshot& b : s.blades) m[b.label] = b.angle_deg;
-  return m;
-}
-
-float worst_turn(const std::map<std::string, float>& before, const std::map<std::string, float>& after) {
-  float worst = 0;
-  for (const auto& [label, a] : after)
-    if (before.count(label)) worst = std::max(worst, std::abs(std::remainder(a - before.at(label), 360.0f)));
-  return worst;
-}
+using test::angles;
+using test::worst_turn;
 
 int index_of(const Fan& f, const std::string& label) {
   const FanSnapshot s = f.snapshot();
