@@ -20,6 +20,14 @@ struct Clock {
   }
 };
 
+// The soak's fan at 1920x1080 (0.39 of the shorter side), its ring and cover where the soak found them.
+FanParams soak_sizes(glm::vec2 ring, float cover_deg) {
+  FanParams p;
+  p.blade_length = 421.2f, p.blade_width = 84.24f, p.sub_length = 238.7f, p.sub_width = 56.16f;
+  p.ring = ring, p.cover_deg = cover_deg;
+  return p;
+}
+
 glm::vec2 ring(const Fan& fan) { return fan.world().x(fan.particles({Part::Kind::cover})[0]); }
 
 }  // namespace
@@ -59,9 +67,7 @@ TEST_CASE("closing the fan after a re-orient leaves it at rest where it stood", 
 // table: only the minimum gap and the slot spring move the open state.
 TEST_CASE("a quick first turn of a closed fan's cover opens it without sending the fan spinning",
           "[fan][rest][spin]") {
-  FanParams p;  // the soak's 1920x1080 sizes (0.39 of the shorter side)
-  p.blade_length = 421.2f, p.blade_width = 84.24f, p.sub_length = 238.7f, p.sub_width = 56.16f;
-  p.ring = {640, 640}, p.cover_deg = -64;
+  const FanParams p = soak_sizes({640, 640}, -64);
   Fan fan(demo_catalogue(), p);
   Clock clock{fan};
   fan.resize(1920, 1080, clock.t);
@@ -94,9 +100,7 @@ TEST_CASE("a quick first turn of a closed fan's cover opens it without sending t
 // for over a minute: the blades never settle into their cells.
 TEST_CASE("turning the grid on with the fan's ring off the screen's edge brings every blade to rest in its cell",
           "[fan][rest][grid]") {
-  FanParams p;  // the soak's 1920x1080 sizes, as above
-  p.blade_length = 421.2f, p.blade_width = 84.24f, p.sub_length = 238.7f, p.sub_width = 56.16f;
-  p.ring = {1993, 220}, p.cover_deg = -123.2f;
+  const FanParams p = soak_sizes({1993, 220}, -123.2f);
   Fan fan(demo_catalogue(), p);
   Clock clock{fan};
   fan.resize(1920, 1080, clock.t);
@@ -135,9 +139,7 @@ TEST_CASE("turning the grid on with the fan's ring off the screen's edge brings 
 // kinetic energy goes from 0.03 to 1e10: the fan flies off the screen.
 TEST_CASE("a blade dragged by a grip near its side, pulled outward as well as round, swings without flying off",
           "[fan][rest][grip]") {
-  FanParams p;  // the soak's 1920x1080 sizes, as above
-  p.blade_length = 421.2f, p.blade_width = 84.24f, p.sub_length = 238.7f, p.sub_width = 56.16f;
-  p.ring = {1816, -84}, p.cover_deg = 5.1f;
+  const FanParams p = soak_sizes({1816, -84}, 5.1f);
   Fan fan(demo_catalogue(), p);
   Clock clock{fan};
   fan.resize(1920, 1080, clock.t);
@@ -169,9 +171,7 @@ TEST_CASE("a blade dragged by a grip near its side, pulled outward as well as ro
 // the fan ended 560 px below the screen, all of it out of reach.
 TEST_CASE("a cover let go with its rivet off the screen slides back until the rivet is on it, turned as it was",
           "[fan][rest][edge]") {
-  FanParams p;  // the soak's 1920x1080 sizes, as above
-  p.blade_length = 421.2f, p.blade_width = 84.24f, p.sub_length = 238.7f, p.sub_width = 56.16f;
-  p.ring = {900, 700}, p.cover_deg = -90;  // the cover points up
+  const FanParams p = soak_sizes({900, 700}, -90);  // the cover points up
   Fan fan(demo_catalogue(), p);
   Clock clock{fan};
   fan.resize(1920, 1080, clock.t);
