@@ -41,7 +41,11 @@ bool Fan::holds(Rule r, int i) const {
     return world_.scalar(blades_[i].bloom) < 0.999f || world_.get<ScalarGoal>(blades_[i].bloom_goal).goal < 0.5f;
   };
   switch (r) {
-    case Rule::ordered: return magic_ && (i < 0 || seated(i));
+    // Sub-blades (i < 0) keep their order on their blade, but not in the
+    // grid, where they fold onto it as it flies: with their minimum gaps on,
+    // bloomed families folding in flight fought the pull to their cells at
+    // the engine's speed cap for minutes (bench-soak --seed 6).
+    case Rule::ordered: return magic_ && (i < 0 ? !grid_ : seated(i));
     case Rule::spacing: return magic_ && seated(i) && spacing();
     case Rule::grouped:
       return magic_ && seated(i) && !spacing() && !locked() && !grid_ && reorient_ < 0 && !held({Part::Kind::blade, i});

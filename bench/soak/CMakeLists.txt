@@ -6,3 +6,7 @@ target_link_libraries(bench-soak PRIVATE fandeck_daemon nlohmann_json::nlohmann_
 # Smoke test: three simulated minutes keep the invariants (check_soak.cmake).
 add_test(NAME "bench-soak: a short day ends with the fan at rest, no NaN, every field printed"
          COMMAND ${CMAKE_COMMAND} -DSOAK=$<TARGET_FILE:bench-soak> -DHOURS=0.05 -P ${CMAKE_CURRENT_SOURCE_DIR}/check_soak.cmake)
+# Six hours of seed 3, which once ended with bloomed families folding into
+# the grid at the engine's speed cap (five visits left the fan moving).
+add_test(NAME "bench-soak: six hours of seed 3 leave no visit with the fan still moving"
+         COMMAND ${CMAKE_COMMAND} -DSOAK=$<TARGET_FILE:bench-soak> -DSEED=3 -DHOURS=6 -P ${CMAKE_CURRENT_SOURCE_DIR}/check_soak.cmake)

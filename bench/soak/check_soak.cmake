@@ -1,7 +1,10 @@
 # ctest smoke test of bench-soak: runs it for a short day (-DSOAK=binary
-# -DHOURS=h) and checks its JSON: every field there, no NaN, the fan at rest
+# -DHOURS=h [-DSEED=n]) and checks its JSON: every field there, no NaN, the fan at rest
 # at the end, no visit that left the fan moving. Never a time.
-execute_process(COMMAND ${SOAK} --hours ${HOURS} OUTPUT_VARIABLE out RESULT_VARIABLE rc)
+if(NOT DEFINED SEED)
+  set(SEED 1)
+endif()
+execute_process(COMMAND ${SOAK} --seed ${SEED} --hours ${HOURS} OUTPUT_VARIABLE out RESULT_VARIABLE rc)
 if(NOT rc EQUAL 0)
   message(FATAL_ERROR "bench-soak exited ${rc}: ${out}")
 endif()
