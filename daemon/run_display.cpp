@@ -122,6 +122,9 @@ bool Display::pump(Tables& tables) {
     switch (ev.type) {
       case SDL_QUIT: running = false; break;
       case SDL_WINDOWEVENT: window_event(ev, tables); break;
+      case SDL_RENDER_TARGETS_RESET:  // the kept frames are gone: repaint them whole
+        for (Screen& s : screens_) s.renderer->invalidate(), s.dirty = true;
+        break;
       case SDL_RENDER_DEVICE_RESET:
         lost_ = "the render device was reset";
         running = false;

@@ -13,6 +13,7 @@ add_library(fandeck_renderer STATIC
   fan_painter.cpp
   font_path.cpp
   gpu_painter.cpp
+  damage.cpp
   layer.cpp
   overlay_painter.cpp
   renderer.cpp

@@ -14,8 +14,8 @@ namespace {
 
 constexpr float kPad = 2;           // texels around a shape: its antialiased edge and a clear border
 constexpr float kQuant = 4;         // sizes are cached to a quarter pixel
-constexpr int kTouchHalf = 64;
-constexpr int kBackgroundCells = 16;  // per side: the vignette's grid      // a touch layer's half side: the ring and its id
+constexpr int kTouchHalf = 64;           // a touch layer's half side: the ring and its id
+constexpr int kBackgroundCells = 16;  // per side: the vignette's grid
 // Shapes above an item that are cut out of it: in a fan the next few cover
 // what is covered (and the cover, checked always); further ones rarely add.
 constexpr std::size_t kLookAhead = 8;
@@ -37,6 +37,25 @@ BladeShape local_shape(int wq, int lq, float ratio, glm::vec2 origin, bool flipp
   return *BladeShape::from(b, ratio);
 }
 
+Convex box_polygon(glm::vec2 lo, glm::vec2 hi) {
+  Convex c;
+  c.n = 4;
+  c.v = {lo, glm::vec2{hi.x, lo.y}, hi, glm::vec2{lo.x, hi.y}};
+  c.finish();
+  return c;
+}
+
+// Where layer_quad puts `l`'s texture.
+Convex quad_polygon(const Layer& l, glm::vec2 at, glm::vec2 axis) {
+  SDL_Vertex v[4];
+  layer_quad(l, at, axis, v);
+  Convex c;
+  c.n = 4;
+  for (int i = 0; i < 4; ++i) c.v[i] = {v[i].position.x, v[i].position.y};
+  c.finish();
+  return c;
+}
+
 }  // namespace
 
 GpuPainter::~GpuPainter() {
@@ -50,6 +69,7 @@ void GpuPainter::adopt_style(const Style& style) {
   hud_text_.clear();
   style_ = style;
   style_set_ = true;
+  ++style_epoch_;  // the background may differ: Damage repaints everything
 }
 
 Layer GpuPainter::make(int w, int h, glm::vec2 origin, glm::vec2 axis, const std::vector<std::uint32_t>& px) {
@@ -61,17 +81,22 @@ Layer GpuPainter::make(int w, int h, glm::vec2 origin, glm::vec2 axis, const std
 }
 
 // The background as vertex colours (no texture: texels are what a software
-// GL pays most for), only where no opaque shape will cover it. Each visible
+// GL pays most for), only where it is damaged and no opaque shape will cover it. Each visible
 // piece is cut by a grid fine enough that interpolating the vignette's
 // quadratic across a cell is off by under a tenth of a level.
 void GpuPainter::draw_background(int w, int h) {
-  Convex screen;
-  screen.n = 4;
   const float fw = static_cast<float>(w), fh = static_cast<float>(h);
-  screen.v = {glm::vec2{0, 0}, {fw, 0}, {fw, fh}, {0, fh}};
-  screen.finish();
-  parts_.assign(1, screen);
-  for (const Convex& q : inner_) subtract(parts_, q, scratch_, 48);
+  parts_.clear();
+  for (const Damage::Rect& r : damage_.rects()) {
+    Convex box;
+    box.n = 4;
+    const float x0 = static_cast<float>(r.x0), y0 = static_cast<float>(r.y0);
+    const float x1 = static_cast<float>(r.x1), y1 = static_cast<float>(r.y1);
+    box.v = {glm::vec2{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}};
+    box.finish();
+    parts_.push_back(box);
+  }
+  for (const Convex& q : inner_) subtract(parts_, q, scratch_, 48 + damage_.rects().size());
   verts_.clear(), indices_.clear();
   const glm::vec2 cell{fw / kBackgroundCells, fh / kBackgroundCells};
   auto colour = [&](glm::vec2 p) {
@@ -186,15 +211,21 @@ void GpuPainter::draw_hud(const Overlay& o) {
     SDL_UpdateTexture(hud_, nullptr, pixels_.data(), kHudWidth * 4);
     hud_text_ = std::move(text);
   }
-  const SDL_Rect at{0, 0, kHudWidth, kHudHeight};
-  SDL_RenderCopy(r_, hud_, nullptr, &at);
+  Layer view;  // the streaming texture seen as a layer, for pieces(); owns nothing
+  view.texture = hud_, view.w = kHudWidth, view.h = kHudHeight;
+  quad(view, {0, 0}, {1, 0});
+  view.texture = nullptr;
 }
 
+// `parts` of layer `l` (placed with its origin at `at`, axis along `axis`),
+// as far as they lie in the damage.
 void GpuPainter::pieces(const Layer& l, glm::vec2 at, glm::vec2 axis, const std::vector<Convex>& parts) {
   const glm::vec2 normal{-axis.y, axis.x}, ln{-l.axis.y, l.axis.x};
   const glm::vec2 size{static_cast<float>(l.w), static_cast<float>(l.h)};
   verts_.clear(), indices_.clear();
-  for (const Convex& c : parts) {
+  damaged_.clear();
+  for (const Convex& c : parts) damage_.clip(c, damaged_);
+  for (const Convex& c : damaged_) {
     const int base = static_cast<int>(verts_.size());
     for (int i = 0; i < c.n; ++i) {
       const glm::vec2 d = c.v[i] - at;
@@ -210,10 +241,8 @@ void GpuPainter::pieces(const Layer& l, glm::vec2 at, glm::vec2 axis, const std:
 }
 
 void GpuPainter::quad(const Layer& l, glm::vec2 at, glm::vec2 axis) {
-  static constexpr int kIndices[6] = {0, 1, 2, 0, 2, 3};
-  SDL_Vertex v[4];
-  layer_quad(l, at, axis, v);
-  SDL_RenderGeometry(r_, l.texture, v, 4, kIndices, 6);
+  parts_.assign(1, quad_polygon(l, at, axis));
+  pieces(l, at, axis, parts_);
 }
 
 // What the shapes above item `from` (and the cover, always last) leave of `parts`.
@@ -223,8 +252,41 @@ void GpuPainter::cut(std::vector<Convex>& parts, std::size_t from) {
   if (n > 0 && from + kLookAhead < n) subtract(parts, inner_[n - 1], scratch_);
 }
 
+// Every drawn thing of the frame, in draw order, with its print and extent:
+// what Damage compares with the frame before.
+void GpuPainter::note_damage(const DrawList& list, const Overlay* overlay, int w, int h) {
+  damage_.begin(w, h, style_epoch_);
+  const float blur = std::max(style_.shadow_blur_px, 0.5f);
+  for (const DrawItem& it : list.items()) {
+    const BladeShape& s = it.shape;
+    Print p;
+    p << it.blade->id << s.pivot() << s.axis() << s.length() << s.tip_width() << s.radius() << it.cover
+      << pack_rgb(item_fill(style_, it));
+    p.bytes(it.blade->label.data(), it.blade->label.size());
+    if (style_.shadow_alpha > 0) damage_.add(p.h, outer_polygon(s, s.radius() + blur + 1, style_.shadow_offset));
+    damage_.add(p.h, outer_polygon(s, s.radius() + 2));
+  }
+  for (const Rivet& k : list.rivets()) {
+    const float half = std::ceil(k.radius + 6) + 1;
+    damage_.add((Print{} << k.at << k.radius).h, box_polygon(k.at - half, k.at + half));
+  }
+  if (overlay) {
+    std::size_t n = 0;
+    for (const OverlayTouch& t : overlay->touches) {
+      if (++n > kMaxTouches || !std::isfinite(t.pos.x) || !std::isfinite(t.pos.y)) break;
+      const float half = kTouchHalf + 1;
+      damage_.add((Print{} << t.id << t.pos).h, box_polygon(t.pos - half, t.pos + half));
+    }
+    const std::string text = hud_text(*overlay);
+    damage_.add(Print{}.bytes(text.data(), text.size()).h, box_polygon({0, 0}, {kHudWidth, kHudHeight}));
+  }
+  damage_.finish();
+}
+
 void GpuPainter::draw(const DrawList& list, const Overlay* overlay, const Style& style, int w, int h) {
   adopt_style(style);
+  note_damage(list, overlay, w, h);
+  if (damage_.none()) return;  // the target already holds this frame
   const auto& items = list.items();
   inner_.clear();
   for (const DrawItem& it : items) inner_.push_back(inner_polygon(it.shape, 1.0f));
@@ -232,8 +294,10 @@ void GpuPainter::draw(const DrawList& list, const Overlay* overlay, const Style&
   const float blur = std::max(style_.shadow_blur_px, 0.5f);
   for (std::size_t i = 0; i < items.size(); ++i) {
     const DrawItem& it = items[i];
+    const Convex reach = outer_polygon(it.shape, it.shape.radius() + blur, style_.shadow_offset);
+    if (!damage_.touches(reach) && !damage_.touches(outer_polygon(it.shape, it.shape.radius() + 1))) continue;
     if (const Layer* s = shadow(it)) {  // under its own body too
-      parts_.assign(1, outer_polygon(it.shape, it.shape.radius() + blur, style_.shadow_offset));
+      parts_.assign(1, reach);
       cut(parts_, i);
       pieces(*s, it.shape.pivot() + style_.shadow_offset, it.shape.axis(), parts_);
     }

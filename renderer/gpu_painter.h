@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "renderer/damage.h"
 #include "renderer/draw_list.h"
 #include "renderer/layer.h"
 #include "renderer/overlay.h"
@@ -31,13 +32,20 @@ class GpuPainter {
   GpuPainter(const GpuPainter&) = delete;
   GpuPainter& operator=(const GpuPainter&) = delete;
 
-  // The whole frame onto the renderer's current target, w x h pixels.
+  // The frame onto the renderer's current target, w x h pixels: only what
+  // differs from the frame drawn before (renderer/damage.h), all of it
+  // after invalidate().
   void draw(const DrawList& list, const Overlay* overlay, const Style& style, int w, int h);
+  // The target no longer holds the last frame (a new or reset texture, or
+  // no persistent target at all).
+  void invalidate() { damage_.invalidate(); }
+  const Damage& damage() const { return damage_; }  // of the last draw
   // Layers built since creation (tests: a steady frame builds none).
   std::uint64_t layers_built() const { return built_; }
 
  private:
   void adopt_style(const Style& style);
+  void note_damage(const DrawList& list, const Overlay* overlay, int w, int h);
   void draw_background(int w, int h);
   const Layer* body(const DrawItem& it);
   const Layer* shadow(const DrawItem& it);
@@ -60,7 +68,9 @@ class GpuPainter {
   std::unique_ptr<Canvas> hud_black_, hud_white_;  // scratch for the HUD, kept
   std::vector<std::uint32_t> pixels_;
   // Per frame, capacity kept: the shapes' opaque cores, the visible pieces, geometry.
-  std::vector<Convex> inner_, parts_, scratch_;
+  std::vector<Convex> inner_, parts_, scratch_, damaged_;
+  Damage damage_;
+  std::uint64_t style_epoch_ = 0;
   std::vector<SDL_Vertex> verts_;
   std::vector<int> indices_;
   std::uint64_t built_ = 0;

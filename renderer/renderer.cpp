@@ -179,6 +179,7 @@ bool Renderer::update_output_size() {
   if (!next) return false;  // keep drawing at the old size rather than not at all
   canvas_ = std::move(next);
   make_texture();
+  if (gpu_) make_target();
   return true;
 }
 
@@ -202,7 +203,10 @@ void Renderer::draw(const FanSnapshot& fan, const Overlay* overlay) {
   if (!canvas_) return;
   list_->build(fan, options_.style);
   if (gpu_) {
+    // Into the target that keeps the frame, so only what changed is drawn;
+    // without one, the back buffer's content is undefined after a swap.
     if (target_) SDL_SetRenderTarget(sdl_renderer_, target_);
+    else gpu_->invalidate();
     gpu_->draw(*list_, overlay, options_.style, canvas_->width(), canvas_->height());
     stale_ = true;
     return;
@@ -222,6 +226,9 @@ bool Renderer::present() {
     const SDL_Surface* s = canvas_->surface();
     if (SDL_UpdateTexture(texture_, nullptr, s->pixels, s->pitch) != 0) return false;
     SDL_RenderCopy(sdl_renderer_, texture_, nullptr, nullptr);
+  } else if (target_) {
+    SDL_SetRenderTarget(sdl_renderer_, nullptr);
+    SDL_RenderCopy(sdl_renderer_, target_, nullptr, nullptr);
   }
   SDL_RenderPresent(sdl_renderer_);
   ++presented_;
@@ -250,6 +257,11 @@ Rgba Renderer::read_pixel(int x, int y) const {
 }
 
 int Renderer::width() const { return canvas_ ? canvas_->width() : 0; }
+
+std::int64_t Renderer::repainted_px() const {
+  if (gpu_) return gpu_->damage().area();
+  return canvas_ ? static_cast<std::int64_t>(canvas_->width()) * canvas_->height() : 0;
+}
 int Renderer::height() const { return canvas_ ? canvas_->height() : 0; }
 
 float Renderer::pixel_density() const {

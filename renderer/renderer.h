@@ -4,8 +4,10 @@
 //        or GPU: the reference); window targets upload it as a streaming
 //        texture each frame.
 //   gpu  an accelerated SDL_Renderer (opengl / opengles2) composites cached
-//        layers (renderer/gpu_painter.h); offscreen it draws into a target
-//        texture, read back only for save_png / read_pixel / surface.
+//        layers (renderer/gpu_painter.h) into a target texture that keeps
+//        the frame, so a draw repaints only what changed (renderer/damage.h);
+//        windows copy it to the back buffer at present; offscreen it is read
+//        back only for save_png / read_pixel / surface.
 // `automatic` tries the GPU and falls back to the CPU, saying why in
 // fallback_reason(). Both paths draw the same picture within a small
 // tolerance (tests/renderer/test_same_picture.cpp).
@@ -103,6 +105,11 @@ class Renderer {
   // work); nothing to do on the CPU path.
   void finish();
   std::uint64_t frames_presented() const { return presented_; }
+  // The GPU's kept frame was lost (SDL_RENDER_TARGETS_RESET): the next draw
+  // paints everything. Nothing to do on the CPU path.
+  void invalidate();
+  // Pixels the last draw() painted again (GPU: its damage; CPU: all).
+  std::int64_t repainted_px() const;
 
   bool save_png(const std::string& path, std::string* error = nullptr) const;
   Rgba read_pixel(int x, int y) const;  // {0,0,0,0} outside the canvas

@@ -35,6 +35,9 @@ bool Renderer::open_gpu(std::string* error) {
   }
   gl_finish_ = reinterpret_cast<void (*)()>(SDL_GL_GetProcAddress("glFinish"));
   gpu_ = std::make_unique<GpuPainter>(sdl_renderer_, *text_);
+  // A window's frame is kept in a target texture too (copied to the back
+  // buffer at present): without one, every frame is drawn whole.
+  if (options_.target != Target::offscreen && canvas_) make_target();
   return true;
 }
 
@@ -42,12 +45,19 @@ bool Renderer::make_target() {
   if (target_) SDL_DestroyTexture(target_);
   target_ = SDL_CreateTexture(sdl_renderer_, SDL_PIXELFORMAT_ARGB8888, SDL_TEXTUREACCESS_TARGET, canvas_->width(),
                               canvas_->height());
+  if (target_) SDL_SetTextureBlendMode(target_, SDL_BLENDMODE_NONE);  // copied whole to the window
+  if (gpu_) gpu_->invalidate();  // a new texture holds no frame yet
   return target_ != nullptr;
+}
+
+void Renderer::invalidate() {
+  if (gpu_) gpu_->invalidate();
 }
 
 void Renderer::read_back() const {
   if (!gpu_ || !stale_ || !canvas_) return;
   SDL_Surface* s = canvas_->surface();
+  if (target_) SDL_SetRenderTarget(sdl_renderer_, target_);  // the frame, not the back buffer
   SDL_RenderReadPixels(sdl_renderer_, nullptr, SDL_PIXELFORMAT_ARGB8888, s->pixels, s->pitch);
   stale_ = false;
 }

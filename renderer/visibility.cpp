@@ -75,13 +75,15 @@ Convex inner_polygon(const BladeShape& s, float depth) {
   const float side = std::max(std::sqrt(len * len + half * half), 1e-6f);
   const glm::vec2 na{-half / side, len / side}, nb{-half / side, -len / side};
   const glm::vec2 p0{0, 0}, p1{len, half}, p2{len, -half};
-  // Points on the boundary of the triangle dilated by rho, in order: their
-  // hull lies inside that shape, which lies `depth` inside the outline.
-  const glm::vec2 pts[7] = {glm::vec2{-rho, 0}, p0 + nb * rho, p2 + nb * rho, p2 + glm::vec2{rho, 0},
-                            p1 + glm::vec2{rho, 0}, p1 + na * rho, p0 + na * rho};
+  // Four points on the boundary of the triangle dilated by rho: their hull
+  // lies inside that shape, which lies `depth` inside the outline. Four, not
+  // the seven that would also follow the rounded ends: every cut by this
+  // polygon splits a piece into up to one per edge, and on llvmpipe each
+  // triangle costs about a microsecond, more than the slivers it would save.
+  const glm::vec2 pts[4] = {p0 + nb * rho, p2 + nb * rho, p1 + na * rho, p0 + na * rho};
   const Frame f{s.pivot(), s.axis(), s.normal()};
-  p.n = 7;
-  for (int i = 0; i < 7; ++i) p.v[i] = f(pts[i].x, pts[i].y);
+  p.n = 4;
+  for (int i = 0; i < 4; ++i) p.v[i] = f(pts[i].x, pts[i].y);
   p.finish();
   return p;
 }

@@ -2,11 +2,17 @@
 // of one frame of a 12-blade fan whose blades each carry 8 sub-blades (one
 // bloomed, the others' children beneath them: "fan") and of the worst case,
 // all 96 sub-blades bloomed ("bloomed"), at 1920x1080 and 3840x2160, on the
-// CPU rasteriser and the GPU path. GPU figures include the GPU's work: every
-// frame ends with glFinish. Headless: SDL_VIDEODRIVER defaults to offscreen
-// (Mesa's llvmpipe where there is no GPU). Prints one JSON object:
+// CPU rasteriser and the GPU path. Every frame the whole fan turns (by
+// +-0.5 degrees about its rivet, alternately): every shape moves, the worst
+// case for the GPU's partial repaint. GPU figures include the GPU's work:
+// every frame ends with glFinish. Headless: SDL_VIDEODRIVER defaults to
+// offscreen (Mesa's llvmpipe where there is no GPU). Prints one JSON object:
 //   {"results":[{"renderer","size","scene","ms_mean","ms_p50","ms_p99",
-//                "cpu_submit_ms_mean","overlay_ms_mean"}...], "frames", "font", "gpu_device"}
+//                "cpu_submit_ms_mean","overlay_ms_mean",
+//                "repaint_pct"        share of the screen repainted per frame,
+//                "full_ms_mean"       each frame repainted whole (Renderer::invalidate),
+//                "still_ms_mean"      the same frame drawn again (nothing changed)}...],
+//    "frames", "font", "gpu_device"}
 // --sample also writes a picture of a plausible open fan at 1280x800.
 #include <stdlib.h>
 
@@ -31,19 +37,28 @@ struct Stats {
   double submit_ms;  // of which our own CPU work: draw() before the GPU finishes
 };
 
-Stats measure(Renderer& r, const FanSnapshot& fan, const Overlay* overlay, int frames) {
+enum class Motion { turning, full, still };
+
+// Frames of `fan`, turning (or repainted whole, or unchanged), after one to
+// warm the caches as in steady state.
+Stats measure(Renderer& r, const FanSnapshot& fan, const Overlay* overlay, int frames, Motion motion,
+              double* repaint_pct = nullptr) {
+  const FanSnapshot pose[2] = {sample::turned(fan, 0.5f), sample::turned(fan, -0.5f)};
   std::vector<double> ms;
-  double submit = 0;
-  r.draw(fan, overlay);  // warm the caches, as in steady state
+  double submit = 0, repainted = 0;
+  r.draw(pose[1], overlay);
   r.finish();
   for (int i = 0; i < frames; ++i) {
     const auto t0 = std::chrono::steady_clock::now();
-    r.draw(fan, overlay);
+    if (motion == Motion::full) r.invalidate();
+    r.draw(pose[motion == Motion::still ? 1 : i % 2], overlay);
+    repainted += static_cast<double>(r.repainted_px());
     submit += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
     r.finish();
     const auto t1 = std::chrono::steady_clock::now();
     ms.push_back(std::chrono::duration<double, std::milli>(t1 - t0).count());
   }
+  if (repaint_pct) *repaint_pct = 100.0 * repainted / frames / (static_cast<double>(r.width()) * r.height());
   std::sort(ms.begin(), ms.end());
   double sum = 0;
   for (double v : ms) sum += v;
@@ -73,11 +88,15 @@ bool bench_size(Backend backend, int w, int h, int frames, nlohmann::json& resul
   const std::string size = std::to_string(w) + "x" + std::to_string(h);
   for (const auto* scene : {"fan", "bloomed"}) {
     const FanSnapshot& f = std::strcmp(scene, "fan") == 0 ? fan : bloomed;
-    const Stats s = measure(*r, f, nullptr, frames);
-    const Stats o = measure(*r, f, &overlay, std::max(1, frames / 4));
+    double repaint = 0;
+    const Stats s = measure(*r, f, nullptr, frames, Motion::turning, &repaint);
+    const Stats o = measure(*r, f, &overlay, std::max(1, frames / 4), Motion::turning);
+    const Stats full = measure(*r, f, nullptr, std::max(1, frames / 4), Motion::full);
+    const Stats still = measure(*r, f, nullptr, std::max(1, frames / 4), Motion::still);
     results.push_back({{"renderer", backend_name(r->backend())}, {"size", size}, {"scene", scene},
                        {"ms_mean", s.mean_ms}, {"ms_p50", s.p50_ms}, {"ms_p99", s.p99_ms}, {"cpu_submit_ms_mean", s.submit_ms},
-                       {"overlay_ms_mean", o.mean_ms}});
+                       {"overlay_ms_mean", o.mean_ms}, {"repaint_pct", repaint}, {"full_ms_mean", full.mean_ms},
+                       {"still_ms_mean", still.mean_ms}});
   }
   return true;
 }

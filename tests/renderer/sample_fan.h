@@ -79,4 +79,24 @@ inline FanSnapshot open_fan(int w, int h, int blades = 12, int children = 0, flo
   return fan;
 }
 
+// `b` and its children turned by `deg` (clockwise on screen) about `about`.
+inline void turn(BladeSnapshot& b, glm::vec2 about, float deg) {
+  const float a = deg * 3.14159265f / 180.0f, c = std::cos(a), s = std::sin(a);
+  auto rotate = [&](glm::vec2 p) {
+    const glm::vec2 d = p - about;
+    return about + glm::vec2{c * d.x - s * d.y, s * d.x + c * d.y};
+  };
+  b.pivot = rotate(b.pivot), b.tip = rotate(b.tip), b.angle_deg += deg;
+  for (BladeSnapshot& k : b.children) turn(k, about, deg);
+}
+
+// The whole fan turned about its cover's pivot: every shape moves, as when
+// a visitor turns the fan (the worst case for a partial repaint).
+inline FanSnapshot turned(FanSnapshot fan, float deg) {
+  const glm::vec2 about = fan.cover.pivot;
+  for (BladeSnapshot& b : fan.blades) turn(b, about, deg);
+  turn(fan.cover, about, deg);
+  return fan;
+}
+
 }  // namespace fandeck::sample

@@ -34,13 +34,15 @@ namespace {
 struct Difference {
   double mean_abs = 0;     // per channel, in 8-bit steps
   double over_16 = 0;      // fraction of pixels with a channel off by more than 16
+  double over_1 = 0;       // fraction of pixels with a channel off by more than 1
   int worst = 0;
+  int worst_x = 0, worst_y = 0;  // where
 };
 
 Difference compare(const SDL_Surface* a, const SDL_Surface* b) {
   REQUIRE(a->w == b->w);
   REQUIRE(a->h == b->h);
-  long long sum = 0, over = 0;
+  long long sum = 0, over = 0, over_1 = 0;
   Difference d;
   for (int y = 0; y < a->h; ++y) {
     const auto* pa = reinterpret_cast<const std::uint32_t*>(static_cast<const std::uint8_t*>(a->pixels) + y * a->pitch);
@@ -52,12 +54,14 @@ Difference compare(const SDL_Surface* a, const SDL_Surface* b) {
         sum += e, m = std::max(m, e);
       }
       if (m > 16) ++over;
-      d.worst = std::max(d.worst, m);
+      if (m > 1) ++over_1;
+      if (m > d.worst) d.worst = m, d.worst_x = x, d.worst_y = y;
     }
   }
   const double n = static_cast<double>(a->w) * a->h;
   d.mean_abs = static_cast<double>(sum) / (3 * n);
   d.over_16 = static_cast<double>(over) / n;
+  d.over_1 = static_cast<double>(over_1) / n;
   return d;
 }
 
@@ -113,4 +117,55 @@ TEST_CASE("The GPU path draws the CPU's picture of a fully bloomed fan at 4K, ed
   if (!gpu) return;
   auto cpu = test::cpu_offscreen(3840, 2160);
   check_same(*cpu, *gpu, sample::open_fan(3840, 2160, 12, 8, 120, sample::kAllBloomed), nullptr, "bloomed-4k", 0.0075);
+}
+
+// The partial repaint (renderer/damage.h) against repainting each frame
+// whole, over the tour's frames with the overlay on and off: the same pixels
+// within one level (the background's vertex colours interpolate over pieces
+// cut differently: a tenth of a level before rounding), except for pinholes:
+// single pixels that no piece covers where the visibility cuts of several
+// shapes meet (a whole repaint has them too, in other places, and shows the
+// frame before through them). Measured: at most 2.1e-4 of the pixels off
+// by more than one level (mean 0.10 of a level); allowed: 5e-4.
+TEST_CASE("Repainting only what changed gives the picture of repainting every frame whole", "[gpu]") {
+  auto partial = test::gpu_offscreen(1280, 800);
+  if (!partial) return;
+  auto whole = test::gpu_offscreen(1280, 800);
+  const Recording rec = read_recording(FANDECK_SOURCE_DIR "/daemon/data/tour.yml");
+  const std::vector<TouchFrame> frames = decode_all(rec.device, rec.events);
+  Table table(table_options(default_config(), 1280, 800));
+  table.advance_to(frames.front().t_us);
+  std::int64_t repainted = 0, drawn = 0;
+  for (std::size_t i = 0; i < frames.size(); ++i) {
+    table.feed(frames[i]);
+    if (i % 23 != 0) continue;  // a frame now and then: larger changes than at 60 Hz
+    Overlay ov = table.overlay();
+    ov.fps = 60, ov.latency_ms = static_cast<float>(i % 7);
+    const Overlay* with = i % 3 == 0 ? &ov : nullptr;
+    partial->draw(table.snapshot(), with);
+    whole->invalidate();
+    whole->draw(table.snapshot(), with);
+    repainted += partial->repainted_px(), drawn += 1280 * 800;
+    const Difference d = compare(partial->surface(), whole->surface());
+    INFO("frame " << i << ": worst " << d.worst << " at " << d.worst_x << "," << d.worst_y << ", mean " << d.mean_abs);
+    REQUIRE(d.over_1 <= 5e-4);
+    REQUIRE(d.mean_abs <= 0.2);
+  }
+  CHECK(repainted < drawn);  // it did repaint less than everything
+}
+
+TEST_CASE("An unchanged frame repaints no pixel, and a leafed blade only a part of the screen", "[gpu]") {
+  auto gpu = test::gpu_offscreen(1920, 1080);
+  if (!gpu) return;
+  FanSnapshot fan = sample::open_fan(1920, 1080, 12, 0, 120);
+  gpu->draw(fan);
+  CHECK(gpu->repainted_px() == 1920 * 1080);
+  gpu->draw(fan);
+  CHECK(gpu->repainted_px() == 0);
+  const Rgba before = gpu->read_pixel(955, 300);  // between blades 5 and 6
+  sample::turn(fan.blades[6], fan.blades[6].pivot, -6);  // over that point
+  gpu->draw(fan);
+  CHECK(gpu->repainted_px() > 0);
+  CHECK(gpu->repainted_px() < 1920 * 1080 / 4);
+  CHECK_FALSE(gpu->read_pixel(955, 300) == before);  // drawn anew
 }
