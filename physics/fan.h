@@ -61,7 +61,10 @@ struct FanParams {
   // feels only the hinge's pull (a small jerk). Re-attach: bring the blade's
   // hinge within attach_px of the ring (it slots in within dock_s), or toss it.
   float hinge_hz = 30, detach_px = 18, jerk_px_s = 40, attach_px = 60, dock_s = 0.25f;
-  AimCone aim{0.61f, 250, 0.3f}; // lucky shot: 35 degrees either side
+  // Lucky shot: a toss within 35 degrees either side of the line from the
+  // blade's hinge to the ring docks, with 5 degrees more for the aim a
+  // finger's last frames give (the cone stood at 34.95: a toss at 35 missed).
+  AimCone aim{0.698f, 250, 0.3f};  // 40 degrees, 250 px/s, a glide of 0.3 of the way
   float edge_hz = 8;             // the screen's edge pushes loose blades back in
   float grid_s = 0.6f, grid_gap = 16;  // grid flights: most of the way in grid_s; px between cells
   bool magic = true;             // false = scene 0: natural constraints only

@@ -238,7 +238,7 @@ TEST_CASE("fan 6: detach by pulling while holding the cover; re-attach near the 
   CHECK(tb.rel(6) > deg(2));
   CHECK(tb.rel(7) > deg(2));
   // Lucky shot: detach, carry off, flick toward the fan inside the cone, at any aim in it.
-  for (float aim : {-15.0f, 0.0f, 15.0f, 40.0f, -40.0f}) {
+  for (float aim : {-15.0f, 0.0f, 35.0f, 60.0f, -60.0f}) {
     const glm::vec2 start = tb.on(six, 0.9f), dir = glm::normalize(start - tb.ring());
     tb.drag(1, six, [&](float u) { return start + 500 * u * dir; }, 0.5, {0, 0}, false);
     REQUIRE_FALSE(tb.fan.attached(6));
@@ -248,7 +248,7 @@ TEST_CASE("fan 6: detach by pulling while holding the cover; re-attach near the 
     tb.fan.finger_end(1, tb.on(six, 0.9f), 1500.0f * unit_at(toward), tb.t);
     tb.run(1.2);
     INFO("aim " << aim);
-    if (std::fabs(aim) <= 20) {
+    if (std::fabs(aim) <= 35) {
       CHECK(tb.fan.attached(6));
       CHECK(glm::length(tb.x(tb.fan.particles(six)[0]) - tb.ring()) < 1);
       CHECK(tb.rel(6) > deg(2));  // at its slot, between 5 and 7
