@@ -165,10 +165,11 @@ void Fan::declare_blade(int i) {
   b.group = world_.add(range(b.pivot, b.tip, 0, 0), spread, rule(Rule::grouped, i));
 }
 
-// Sub-blades: hinged on their blade, spaced by the bloom while it blooms or folds.
+// Sub-blades: hinged on their blade, each at its place on it times the bloom
+// (even slots while it blooms or folds, where it was left once bloomed).
 void Fan::declare_subs(int i) {
   const FanParams& P = params_;
-  const Blade& b = blades_[i];
+  Blade& b = blades_[i];
   const Stiffness spread = Stiffness::spring(P.spread_hz, P.spread_zeta);
   for (std::size_t j = 0; j < b.sub_body.size(); ++j) {
     const int q = world_.body(b.sub_body[j]).first;
@@ -176,7 +177,7 @@ void Fan::declare_subs(int i) {
     const float bloomed = rad(P.sub_first_deg + P.sub_open_deg * static_cast<float>(j));
     AngleRange slot = range(q, q + 1, 0, 0, b.bloom, bloomed, bloomed);
     slot.r0 = b.pivot, slot.r1 = b.tip;
-    world_.add(slot, spread, rule(Rule::blooming, i));
+    b.sub_slot.push_back(world_.add(slot, spread, rule(Rule::family, i)));
   }
 }
 
@@ -241,6 +242,7 @@ void Fan::let_go(Finger& f, glm::vec2 v) {
   arm_breaks();
   if (part.kind == Part::Kind::cover && cover_fingers() == 0) after_cover_release();
   if (part.kind != Part::Kind::cover) capture_group(false);  // the new grouping
+  if (part.kind == Part::Kind::sub_blade) capture_family(part.blade, false);
 }
 
 void Fan::after_cover_release() {
@@ -345,7 +347,7 @@ void Fan::tap(Part part, std::int64_t t_us) {  // toggle a drift goal: open stat
   if (cover) reorient(-1, t_us);
   ScalarGoal& g = world_.get<ScalarGoal>(cover ? open_goal_ : blades_[part.blade].bloom_goal);
   g.goal = g.goal > 0.5f ? 0.0f : 1.0f;
-  if (!cover && g.goal > 0.5f) blades_[part.blade].bloomed_at = ++blooms_;
+  if (!cover && g.goal > 0.5f) blades_[part.blade].bloomed_at = ++blooms_, capture_family(part.blade, true);
   if (cover) capture_group(true);
 }
 

@@ -124,7 +124,7 @@ class Fan {
 
  private:
   // The conditions of the constraint table (fan.cpp), per blade where it matters.
-  enum class Rule : std::uint8_t { ordered, spacing, grouped, pinned, locked, turning, loose, grid, blooming, anchored };
+  enum class Rule : std::uint8_t { ordered, spacing, grouped, pinned, locked, turning, loose, grid, blooming, family, anchored };
   struct Blade {
     int body = -1, pivot = -1, tip = -1, bloom = -1;  // bloom: scalar
     ConstraintId hinge, gap_min, gap_max, span, spread, group, lock, turn, hold[2], edge[2], bloom_goal;
@@ -135,6 +135,7 @@ class Fan {
     int bloomed_at = 0;  // the count of blooms when it last bloomed: the latest is drawn on top
     std::vector<int> sub_body;
     std::vector<ConstraintId> sub_order;  // each sub-blade's ordering pair (min, max gap), in order
+    std::vector<ConstraintId> sub_slot;   // each sub-blade's place on the blade, times the bloom
   };
   struct Finger { int id = -1; Part part; ConstraintId grip; };  // id -1: free slot
   struct Carry;  // fan_adopt.cpp: a reload's state transfer, departures and relayout
@@ -163,6 +164,7 @@ class Fan {
   void on_step();
   void capture_lock();
   void capture_group(bool even);
+  void capture_family(int blade, bool even);
   void aim(ConstraintId id, float angle);
   void place_cells();
   void apply_magic();
@@ -171,6 +173,7 @@ class Fan {
   Finger* finger(int id);
   int cover_fingers() const;
   bool held(Part part) const;  // a finger on that part itself
+  bool held_family(int blade) const;  // a finger on one of its sub-blades
 
   Catalogue cat_;
   FanParams params_;

@@ -89,6 +89,7 @@ void Fan::Carry::keep_blade(Fan& f, int i, const Fan& old, int j) {
   }
   f.world_.set_scalar(b.bloom, old.world_.scalar(o.bloom));
   f.world_.get<ScalarGoal>(b.bloom_goal).goal = old.world_.get<ScalarGoal>(o.bloom_goal).goal;
+  f.capture_family(i, false);  // its sub-blades' places, as they were
   if (!old.seated(j)) f.seat(i, false);
   b.strayed = o.strayed;
   b.grid_rel = o.grid_rel;

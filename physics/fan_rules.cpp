@@ -26,6 +26,11 @@ bool Fan::held(Part part) const {
   return std::any_of(fingers_.begin(), fingers_.end(), on);
 }
 
+bool Fan::held_family(int i) const {
+  auto on = [i](const Finger& f) { return f.id >= 0 && f.part.kind == Part::Kind::sub_blade && f.part.blade == i; };
+  return std::any_of(fingers_.begin(), fingers_.end(), on);
+}
+
 // The open-state spacing acts while the fan opens or closes, or rests closed
 // (the paper's OpenState < 1); open and at rest, blades go where they are put.
 bool Fan::spacing() const {
@@ -57,6 +62,11 @@ bool Fan::holds(Rule r, int i) const {
     case Rule::loose: return !seated(i) && !blades_[i].docking && !grid_;
     case Rule::grid: return grid_;
     case Rule::blooming: return magic_ && blooming();
+    // Bloomed, sub-blades keep their places on the blade (the rivet's
+    // friction): with none, a quick turn of the fan (a re-orient) whirled
+    // them round the blade, half a turn off, where folding them fought the
+    // ordering for ever. A finger on one frees the family to leaf it.
+    case Rule::family: return magic_ && (blooming() || !held_family(i));
     case Rule::anchored: return cover_fingers() == 0 && reorient_ < 0;
     case Rule::pinned: return cover_fingers() == 0;
   }
@@ -162,6 +172,24 @@ void Fan::capture_group(bool even) {
     a = std::min(a, next - gap);
     next = a;
     aim(blades_[goals[k].first].group, cover + a);
+  }
+}
+
+// A family's places on its blade, per unit of bloom: the even slots (a new
+// bloom), or where its sub-blades are (let go, bloomed), kept in order and
+// a minimum gap apart as the ordering will hold them.
+void Fan::capture_family(int i, bool even) {
+  const FanParams& P = params_;
+  const Blade& b = blades_[i];
+  even = even || world_.scalar(b.bloom) < 0.999f;  // still opening: the bloom's own spacing
+  const float blade = angle({Part::Kind::blade, i});
+  float prev = 0;
+  for (std::size_t j = 0; j < b.sub_slot.size(); ++j) {
+    float a = rad(P.sub_first_deg + P.sub_open_deg * static_cast<float>(j));
+    if (!even) a = std::clamp(wrapped_difference(angle({Part::Kind::sub_blade, i, static_cast<int>(j)}), blade),
+                              prev + rad(P.sub_min_deg), kPi);
+    AngleRange& s = world_.get<AngleRange>(b.sub_slot[j]);
+    s.lo_per_scalar = s.hi_per_scalar = prev = a;
   }
 }
 

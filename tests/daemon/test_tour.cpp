@@ -86,6 +86,7 @@ TEST_CASE("the bundled tour, replayed through the whole pipeline, walks scenes 1
   std::vector<double> grouping, sub_start;
   Json locked_at;
   double let_go_angle = 0;
+  Json folded_at;  // the fan before the tear: scene 4's jerk is measured from it
   auto cover_angle = [](const Json& f) { return f["cover"]["angle_deg"].get<double>(); };
   auto sub_gaps_spread = [](const Json& f, int c) {
     const Json& parent = f["blades"][c];
@@ -126,9 +127,20 @@ TEST_CASE("the bundled tour, replayed through the whole pipeline, walks scenes 1
        }},
       {"3: a double tap re-orients the whole fan",
        [&](const Json& f) { return std::abs(wrapped(cover_angle(f) - let_go_angle)) > 10 && detached(f) == 0; }},
-      {"3: a tap folds the bloom", [](const Json& f) { return !bloomed(f); }},
-      {"4: blade 10 is torn off", [](const Json& f) { return detached(f) == 1 && !f["blades"][10]["attached"]; }},
-      {"4: carried back by hand, it is on the ring again", [](const Json& f) { return detached(f) == 0; }},
+      {"3: a tap folds the bloom", [&](const Json& f) {
+         folded_at = f;
+         return !bloomed(f);
+       }},
+      // The paper's small jerk: the rivet moves at most 30 px while the blade
+      // is torn off with the cover held, and until the blade is back.
+      {"4: blade 10 is torn off", [&](const Json& f) {
+         CHECK(distance(f["cover"]["pivot"], folded_at["cover"]["pivot"]) <= 30);
+         return detached(f) == 1 && !f["blades"][10]["attached"];
+       }},
+      {"4: carried back by hand, it is on the ring again", [&](const Json& f) {
+         CHECK(distance(f["cover"]["pivot"], folded_at["cover"]["pivot"]) <= 30);
+         return detached(f) == 0;
+       }},
       {"4: torn off again", [](const Json& f) { return detached(f) == 1 && !f["blades"][10]["attached"]; }},
       {"4: tossed back, the lucky shot docks it", [](const Json& f) { return detached(f) == 0; }},
       {"5: a long press flies the blades into the grid", [](const Json& f) { return f["grid"].get<bool>(); }},

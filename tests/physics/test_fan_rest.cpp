@@ -3,8 +3,12 @@
 // by bench-soak that once left the whole fan flying off.
 #include <catch2/catch.hpp>
 
+#include <cmath>
+#include <vector>
+
 #include <glm/geometric.hpp>
 
+#include "physics/angle.h"
 #include "physics/fan.h"
 
 using namespace fandeck;
@@ -192,4 +196,29 @@ TEST_CASE("a cover let go with its rivet off the screen slides back until the ri
   CHECK(fan.world().x(a).y <= 1080 - 0.5f * p.blade_width + 1);
   CHECK(fan.angle({Part::Kind::cover}) == Approx(turned).margin(0.05));
   CHECK(fan.at_rest());
+}
+
+// Bloomed sub-blades had nothing holding them on their blade: a re-orient's
+// quick turn whirled them half a turn round it, and folded there they fought
+// their ordering at the wrap for ever (the tour's blade then flung the whole
+// fan when another was torn off).
+TEST_CASE("a bloomed family turns with its blade when the fan re-orients, and folds onto it at rest", "[fan][rest]") {
+  Fan fan;
+  Clock c{fan};
+  c.run(1);
+  const Part two{Part::Kind::blade, 2};
+  auto off_blade = [&](int j) {
+    return wrapped_difference(fan.angle({Part::Kind::sub_blade, 2, j}), fan.angle(two)) * 180 / kPi;
+  };
+  fan.tap(two, c.t);
+  c.run(2);
+  std::vector<float> bloomed;
+  for (int j = 0; j < 8; ++j) bloomed.push_back(off_blade(j));
+  REQUIRE(fan.reorient(9, c.t));
+  c.run(3);
+  for (int j = 0; j < 8; ++j) CHECK(off_blade(j) == Approx(bloomed[j]).margin(2));
+  fan.tap(two, c.t);  // fold
+  c.run(2);
+  CHECK(fan.at_rest());
+  for (int j = 0; j < 8; ++j) CHECK(std::abs(off_blade(j)) < 1);
 }

@@ -13,6 +13,8 @@
 //
 // It prints when each scene ends and the state it left, for a person; the
 // tests read the states back from `fandeck replay --trace-states`.
+#include <algorithm>
+#include <cmath>
 #include <fstream>
 #include <string>
 
@@ -126,19 +128,35 @@ void scene3(Visitor& v) {
 
 // Scene 4: tear blade 10 off while a finger holds the cover (a small jerk),
 // bring it back by hand, tear it off again and toss it back (a lucky shot).
+// Prints how far the rivet and the cover moved: at the peak, and where the
+// fan came to rest (the paper's small jerk: the rivet at most 30 px).
 void tear_off(Visitor& v, int b) {
+  const FanSnapshot s0 = v.look();
+  float peak = 0, turn = 0;
+  auto watch = [&](float) {
+    const FanSnapshot s = v.look();
+    peak = std::max(peak, glm::length(s.cover.pivot - s0.cover.pivot));
+    turn = std::max(turn, std::abs(std::remainder(s.cover.angle_deg - s0.cover.angle_deg, 360.0f)));
+  };
   const int hold = v.down(v.on(cover(), 0.6f));
-  v.during(150);
+  v.during(150, watch);
   const FanSnapshot s = v.look();
   const glm::vec2 p = v.on(blade(b), 0.9f);
   const glm::vec2 out = glm::normalize(s.blades[b].tip - s.blades[b].pivot) * 260.0f;
   const int id = v.down(p);
-  v.during(500, [&](float u) { v.fingers[id] = p + u * out; });
-  v.during(100);
+  v.during(500, [&](float u) {
+    v.fingers[id] = p + u * out;
+    watch(u);
+  });
+  v.during(100, watch);
   v.up(id);
-  v.during(150);
+  v.during(150, watch);
   v.up(hold);
-  v.during(900);
+  v.during(900, watch);
+  const FanSnapshot s1 = v.look();
+  std::printf("          tear-off of blade %d: rivet %.1f px at the peak, %.1f px at the end; cover turned %.1f deg at most, %.1f at the end\n",
+              b, peak, glm::length(s1.cover.pivot - s0.cover.pivot), turn,
+              std::abs(std::remainder(s1.cover.angle_deg - s0.cover.angle_deg, 360.0f)));
 }
 
 // Carries the detached blade `b`, gripped near its hinge, so the hinge
