@@ -58,9 +58,10 @@ struct FanParams {
   float grid_strength = 0.7f;
   // Detach: with a finger on the cover, a blade pulled off its rivet tears
   // once its hinge (a stiff spring, hinge_hz) stretches detach_px; the fan
-  // feels only the hinge's pull (a small jerk). Re-attach: bring the blade's
-  // hinge within attach_px of the ring (it slots in within dock_s), or toss it.
-  float hinge_hz = 30, detach_px = 18, jerk_px_s = 40, attach_px = 60, dock_s = 0.25f;
+  // feels only the hinge's pull (a small jerk), then springs back to where
+  // it was. Re-attach: bring the blade's hinge within attach_px of the ring
+  // (it slots in within dock_s), or toss it.
+  float hinge_hz = 30, detach_px = 18, attach_px = 60, dock_s = 0.25f;
   // Lucky shot: a toss within 35 degrees either side of the line from the
   // blade's hinge to the ring docks, with 5 degrees more for the aim a
   // finger's last frames give (the cone stood at 34.95: a toss at 35 missed).
@@ -188,6 +189,8 @@ class Fan {
   std::map<std::pair<Rule, int>, int> rules_;  // (rule, blade) -> its condition
   std::vector<Leaving> leaving_;  // blades a reload removed, flying off screen
   Flight relayout_;               // the cover, flying to a reload's new layout
+  std::array<glm::vec2, 2> flinch_from_{};  // the cover's ends when a tear was armed: the jerk springs back there
+  bool armed_ = false, flinched_ = false;   // a tear armed; a blade torn off since the cover was gripped
 };
 
 }  // namespace fandeck

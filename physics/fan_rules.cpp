@@ -203,10 +203,15 @@ void Fan::capture_lock() {
 // off the screen (half a blade's width in): a cover dragged by its far end
 // to the edge leaves the rivet outside, and a fan left there can be pushed
 // out of reach. Let go there, it slides back in, turned as it was.
+// After a tear, a fan still within the jerk's reach of where it stood goes
+// back there (not if the cover's finger has since moved it).
 void Fan::anchor_here() {
   const float m = 0.5f * params_.blade_width;
-  const glm::vec2 x = world_.x(ring_), in = glm::clamp(x, glm::vec2{m, m}, glm::max(size_ - m, glm::vec2{m, m})) - x;
-  for (int k = 0; k < 2; ++k) world_.get<PointGoal>(anchor_[k]).goal = world_.x(ring_ + k) + in;
+  const bool back = flinched_ && glm::length(world_.x(ring_) - flinch_from_[0]) <= 2 * params_.detach_px;
+  flinched_ = false;
+  const glm::vec2 x = back ? flinch_from_[0] : world_.x(ring_);
+  const glm::vec2 in = glm::clamp(x, glm::vec2{m, m}, glm::max(size_ - m, glm::vec2{m, m})) - x;
+  for (int k = 0; k < 2; ++k) world_.get<PointGoal>(anchor_[k]).goal = (back ? flinch_from_[k] : world_.x(ring_ + k)) + in;
 }
 
 void Fan::aim(ConstraintId id, float angle) {  // an angle spring's goal
@@ -218,9 +223,11 @@ void Fan::aim(ConstraintId id, float angle) {  // an angle spring's goal
 // cover (scene 4); never in scene 0 or the grid.
 void Fan::arm_breaks() {
   const bool cover = magic_ && !grid_ && cover_fingers() > 0;
+  bool armed = false;
   for (int i = 0; i < blade_count(); ++i) {
     auto pulls = [i](const Finger& f) { return f.id >= 0 && f.part == Part{Part::Kind::blade, i}; };
     const bool pulled = cover && std::any_of(fingers_.begin(), fingers_.end(), pulls);
+    armed = armed || (pulled && seated(i));
     Hinge& h = world_.get<Hinge>(blades_[i].hinge);
     if (h.break_px != (pulled ? params_.detach_px : 0.0f)) h.break_px = pulled ? params_.detach_px : 0.0f;
     // Only a pull that can tear tugs at the hinge; any other swings the blade.
@@ -231,6 +238,9 @@ void Fan::arm_breaks() {
       if (g.hold != hold) g.hold = hold;
     }
   }
+  // Where the fan stands as a tear is armed is where its jerk springs back to.
+  if (armed && !armed_) flinch_from_ = {world_.x(ring_), world_.x(cover_tip_)};
+  armed_ = armed;
 }
 
 void Fan::seat(int i, bool on) {
@@ -240,16 +250,17 @@ void Fan::seat(int i, bool on) {
   arm_breaks();
 }
 
-// The hinge broke: the blade is free under the finger, and the fan flinches
-// toward the tear.
+// The hinge broke: the blade is free under the finger, and the fan, jerked
+// toward the tear by the hinge's pull, springs back: it glides home (air
+// damping takes |v| / damping px) and, let go, the table holds it there.
+// The pull's own momentum kept on gliding, and the fan ended ~30 px off.
 void Fan::torn(int i) {
   Blade& b = blades_[i];
   b.was_seated = b.strayed = false;
   for (Finger& f : fingers_)
     if (f.id >= 0 && f.part == Part{Part::Kind::blade, i}) world_.get<Grab>(f.grip).hold = GrabHold::free;
-  const glm::vec2 d = world_.x(b.pivot) - world_.x(ring_);
-  if (glm::length(d) > 0)
-    world_.set_body_velocity(cover_body_, world_.velocity(ring_) + params_.jerk_px_s * glm::normalize(d));
+  world_.set_body_velocity(cover_body_, params_.damping_per_s * (flinch_from_[0] - world_.x(ring_)));
+  flinched_ = true;
   relink();
   capture_group(false);
 }

@@ -1,8 +1,9 @@
-// Scene 4's lucky shot through the intent API: a blade torn off with the
-// cover held is tossed back toward the fan at an angle off the line from its
-// hinge to the ring.
+// Scene 4 through the intent API: a blade torn off with the cover held jerks
+// the fan a little, and is tossed back toward the fan at an angle off the
+// line from its hinge to the ring (the lucky shot).
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
 
 #include <glm/geometric.hpp>
@@ -107,4 +108,39 @@ TEST_CASE("a blade tossed 60 degrees off the line to the ring misses, stays on t
   tb.run(1.2);
   CHECK(tb.fan.attached(6));
   CHECK(glm::length(tb.x(tb.fan.particles(six)[0]) - tb.ring()) < 1);
+}
+
+TEST_CASE("tearing a blade off with the cover held jerks the rivet a few pixels and it springs back to where it stood",
+          "[fan][detach]") {
+  Table tb;
+  tb.run(0.5);
+  const glm::vec2 ring0 = tb.ring();
+  float peak = 0;
+  const Part six{Part::Kind::blade, 6};
+  const glm::vec2 hold = tb.on(kCover, 0.5f);
+  REQUIRE(tb.fan.finger_begin(9, kCover, hold, tb.t));
+  const glm::vec2 g = tb.on(six, 0.9f), out = glm::normalize(g - tb.ring());
+  REQUIRE(tb.fan.finger_begin(1, six, g, tb.t));
+  for (int k = 1; k <= 30; ++k) {  // 960 px/s straight out
+    tb.t += kStep;
+    tb.fan.finger_move(1, g + 8.0f * static_cast<float>(k) * out, tb.t);
+    tb.fan.finger_move(9, hold, tb.t);
+    peak = std::max(peak, glm::length(tb.ring() - ring0));
+  }
+  REQUIRE_FALSE(tb.fan.attached(6));
+  for (int k = 0; k < 30; ++k) {  // the cover still held
+    tb.t += kStep;
+    tb.fan.finger_move(9, hold, tb.t);
+    peak = std::max(peak, glm::length(tb.ring() - ring0));
+  }
+  tb.fan.finger_end(9, hold, {0, 0}, tb.t);
+  tb.fan.finger_end(1, tb.on(six, 0.9f), {0, 0}, tb.t);
+  for (int k = 0; k < 240; ++k) {
+    tb.t += kStep;
+    tb.fan.advance_to(tb.t);
+    peak = std::max(peak, glm::length(tb.ring() - ring0));
+  }
+  CHECK(peak > 0.5f);  // a jerk you see...
+  CHECK(peak <= 30);   // ...a small one
+  CHECK(glm::length(tb.ring() - ring0) < 1);  // and back
 }
