@@ -58,10 +58,14 @@ struct FanParams {
   float grid_strength = 0.7f;
   // Detach: with a finger on the cover, a blade pulled off its rivet tears
   // once its hinge (a stiff spring, hinge_hz) stretches detach_px; the fan
-  // feels only the hinge's pull (a small jerk). Re-attach: bring the blade's
-  // hinge within attach_px of the ring (it slots in within dock_s), or toss it.
-  float hinge_hz = 30, detach_px = 18, jerk_px_s = 40, attach_px = 60, dock_s = 0.25f;
-  AimCone aim{0.61f, 250, 0.3f}; // lucky shot: 35 degrees either side
+  // feels only the hinge's pull (a small jerk), then springs back to where
+  // it was. Re-attach: bring the blade's hinge within attach_px of the ring
+  // (it slots in within dock_s), or toss it.
+  float hinge_hz = 30, detach_px = 18, attach_px = 60, dock_s = 0.25f;
+  // Lucky shot: a toss within 35 degrees either side of the line from the
+  // blade's hinge to the ring docks, with 5 degrees more for the aim a
+  // finger's last frames give (the cone stood at 34.95: a toss at 35 missed).
+  AimCone aim{0.698f, 250, 0.3f};  // 40 degrees, 250 px/s, a glide of 0.3 of the way
   float edge_hz = 8;             // the screen's edge pushes loose blades back in
   float grid_s = 0.6f, grid_gap = 16;  // grid flights: most of the way in grid_s; px between cells
   bool magic = true;             // false = scene 0: natural constraints only
@@ -121,7 +125,7 @@ class Fan {
 
  private:
   // The conditions of the constraint table (fan.cpp), per blade where it matters.
-  enum class Rule : std::uint8_t { ordered, spacing, grouped, pinned, locked, turning, loose, grid, blooming, anchored };
+  enum class Rule : std::uint8_t { ordered, spacing, grouped, pinned, locked, turning, loose, grid, blooming, family, anchored };
   struct Blade {
     int body = -1, pivot = -1, tip = -1, bloom = -1;  // bloom: scalar
     ConstraintId hinge, gap_min, gap_max, span, spread, group, lock, turn, hold[2], edge[2], bloom_goal;
@@ -132,6 +136,7 @@ class Fan {
     int bloomed_at = 0;  // the count of blooms when it last bloomed: the latest is drawn on top
     std::vector<int> sub_body;
     std::vector<ConstraintId> sub_order;  // each sub-blade's ordering pair (min, max gap), in order
+    std::vector<ConstraintId> sub_slot;   // each sub-blade's place on the blade, times the bloom
   };
   struct Finger { int id = -1; Part part; ConstraintId grip; };  // id -1: free slot
   struct Carry;  // fan_adopt.cpp: a reload's state transfer, departures and relayout
@@ -160,6 +165,7 @@ class Fan {
   void on_step();
   void capture_lock();
   void capture_group(bool even);
+  void capture_family(int blade, bool even);
   void aim(ConstraintId id, float angle);
   void place_cells();
   void apply_magic();
@@ -168,6 +174,7 @@ class Fan {
   Finger* finger(int id);
   int cover_fingers() const;
   bool held(Part part) const;  // a finger on that part itself
+  bool held_family(int blade) const;  // a finger on one of its sub-blades
 
   Catalogue cat_;
   FanParams params_;
@@ -182,6 +189,8 @@ class Fan {
   std::map<std::pair<Rule, int>, int> rules_;  // (rule, blade) -> its condition
   std::vector<Leaving> leaving_;  // blades a reload removed, flying off screen
   Flight relayout_;               // the cover, flying to a reload's new layout
+  std::array<glm::vec2, 2> flinch_from_{};  // the cover's ends when a tear was armed: the jerk springs back there
+  bool armed_ = false, flinched_ = false;   // a tear armed; a blade torn off since the cover was gripped
 };
 
 }  // namespace fandeck

@@ -26,6 +26,11 @@ bool Fan::held(Part part) const {
   return std::any_of(fingers_.begin(), fingers_.end(), on);
 }
 
+bool Fan::held_family(int i) const {
+  auto on = [i](const Finger& f) { return f.id >= 0 && f.part.kind == Part::Kind::sub_blade && f.part.blade == i; };
+  return std::any_of(fingers_.begin(), fingers_.end(), on);
+}
+
 // The open-state spacing acts while the fan opens or closes, or rests closed
 // (the paper's OpenState < 1); open and at rest, blades go where they are put.
 bool Fan::spacing() const {
@@ -57,6 +62,11 @@ bool Fan::holds(Rule r, int i) const {
     case Rule::loose: return !seated(i) && !blades_[i].docking && !grid_;
     case Rule::grid: return grid_;
     case Rule::blooming: return magic_ && blooming();
+    // Bloomed, sub-blades keep their places on the blade (the rivet's
+    // friction): with none, a quick turn of the fan (a re-orient) whirled
+    // them round the blade, half a turn off, where folding them fought the
+    // ordering for ever. A finger on one frees the family to leaf it.
+    case Rule::family: return magic_ && (blooming() || !held_family(i));
     case Rule::anchored: return cover_fingers() == 0 && reorient_ < 0;
     case Rule::pinned: return cover_fingers() == 0;
   }
@@ -165,6 +175,24 @@ void Fan::capture_group(bool even) {
   }
 }
 
+// A family's places on its blade, per unit of bloom: the even slots (a new
+// bloom), or where its sub-blades are (let go, bloomed), kept in order and
+// a minimum gap apart as the ordering will hold them.
+void Fan::capture_family(int i, bool even) {
+  const FanParams& P = params_;
+  const Blade& b = blades_[i];
+  even = even || world_.scalar(b.bloom) < 0.999f;  // still opening: the bloom's own spacing
+  const float blade = angle({Part::Kind::blade, i});
+  float prev = 0;
+  for (std::size_t j = 0; j < b.sub_slot.size(); ++j) {
+    float a = rad(P.sub_first_deg + P.sub_open_deg * static_cast<float>(j));
+    if (!even) a = std::clamp(wrapped_difference(angle({Part::Kind::sub_blade, i, static_cast<int>(j)}), blade),
+                              prev + rad(P.sub_min_deg), kPi);
+    AngleRange& s = world_.get<AngleRange>(b.sub_slot[j]);
+    s.lo_per_scalar = s.hi_per_scalar = prev = a;
+  }
+}
+
 void Fan::capture_lock() {
   const float cover = angle({Part::Kind::cover});
   for (int i = 0; i < blade_count(); ++i)
@@ -175,10 +203,15 @@ void Fan::capture_lock() {
 // off the screen (half a blade's width in): a cover dragged by its far end
 // to the edge leaves the rivet outside, and a fan left there can be pushed
 // out of reach. Let go there, it slides back in, turned as it was.
+// After a tear, a fan still within the jerk's reach of where it stood goes
+// back there (not if the cover's finger has since moved it).
 void Fan::anchor_here() {
   const float m = 0.5f * params_.blade_width;
-  const glm::vec2 x = world_.x(ring_), in = glm::clamp(x, glm::vec2{m, m}, glm::max(size_ - m, glm::vec2{m, m})) - x;
-  for (int k = 0; k < 2; ++k) world_.get<PointGoal>(anchor_[k]).goal = world_.x(ring_ + k) + in;
+  const bool back = flinched_ && glm::length(world_.x(ring_) - flinch_from_[0]) <= 2 * params_.detach_px;
+  flinched_ = false;
+  const glm::vec2 x = back ? flinch_from_[0] : world_.x(ring_);
+  const glm::vec2 in = glm::clamp(x, glm::vec2{m, m}, glm::max(size_ - m, glm::vec2{m, m})) - x;
+  for (int k = 0; k < 2; ++k) world_.get<PointGoal>(anchor_[k]).goal = (back ? flinch_from_[k] : world_.x(ring_ + k)) + in;
 }
 
 void Fan::aim(ConstraintId id, float angle) {  // an angle spring's goal
@@ -190,9 +223,11 @@ void Fan::aim(ConstraintId id, float angle) {  // an angle spring's goal
 // cover (scene 4); never in scene 0 or the grid.
 void Fan::arm_breaks() {
   const bool cover = magic_ && !grid_ && cover_fingers() > 0;
+  bool armed = false;
   for (int i = 0; i < blade_count(); ++i) {
     auto pulls = [i](const Finger& f) { return f.id >= 0 && f.part == Part{Part::Kind::blade, i}; };
     const bool pulled = cover && std::any_of(fingers_.begin(), fingers_.end(), pulls);
+    armed = armed || (pulled && seated(i));
     Hinge& h = world_.get<Hinge>(blades_[i].hinge);
     if (h.break_px != (pulled ? params_.detach_px : 0.0f)) h.break_px = pulled ? params_.detach_px : 0.0f;
     // Only a pull that can tear tugs at the hinge; any other swings the blade.
@@ -203,6 +238,9 @@ void Fan::arm_breaks() {
       if (g.hold != hold) g.hold = hold;
     }
   }
+  // Where the fan stands as a tear is armed is where its jerk springs back to.
+  if (armed && !armed_) flinch_from_ = {world_.x(ring_), world_.x(cover_tip_)};
+  armed_ = armed;
 }
 
 void Fan::seat(int i, bool on) {
@@ -212,16 +250,17 @@ void Fan::seat(int i, bool on) {
   arm_breaks();
 }
 
-// The hinge broke: the blade is free under the finger, and the fan flinches
-// toward the tear.
+// The hinge broke: the blade is free under the finger, and the fan, jerked
+// toward the tear by the hinge's pull, springs back: it glides home (air
+// damping takes |v| / damping px) and, let go, the table holds it there.
+// The pull's own momentum kept on gliding, and the fan ended ~30 px off.
 void Fan::torn(int i) {
   Blade& b = blades_[i];
   b.was_seated = b.strayed = false;
   for (Finger& f : fingers_)
     if (f.id >= 0 && f.part == Part{Part::Kind::blade, i}) world_.get<Grab>(f.grip).hold = GrabHold::free;
-  const glm::vec2 d = world_.x(b.pivot) - world_.x(ring_);
-  if (glm::length(d) > 0)
-    world_.set_body_velocity(cover_body_, world_.velocity(ring_) + params_.jerk_px_s * glm::normalize(d));
+  world_.set_body_velocity(cover_body_, params_.damping_per_s * (flinch_from_[0] - world_.x(ring_)));
+  flinched_ = true;
   relink();
   capture_group(false);
 }
