@@ -170,9 +170,19 @@ class World {
   std::int64_t repairs() const { return repairs_; }
 
  private:
-  // A run: records [begin, end) of one kind, consecutive in creation order;
-  // active_[act, act_end) lists those the next sweeps solve (see build_active).
-  struct Run { ConstraintKind kind; std::int32_t begin, end, listed = 0, listed_end = 0, act = 0, act_end = 0; };
+  // A run: records [begin, end) of one kind, consecutive in creation order.
+  struct Run { ConstraintKind kind; std::int32_t begin, end; };
+  // Records of one kind that a sweep solves back to back: a schedule's
+  // indices [begin, end).
+  struct Batch { ConstraintKind kind; std::int32_t begin, end; };
+  // One sweep direction's solve order (see world_order.cpp): `listed` holds
+  // every enabled record whose condition holds, by level; `active` is it less
+  // the dormant records.
+  struct Schedule {
+    std::vector<std::int32_t> listed, active;
+    std::vector<Batch> listed_batches, active_batches;
+  };
+  struct Leveled { std::int32_t level; ConstraintKind kind; std::int32_t index; };
   struct Morph { ConstraintId id; float from, to; std::int64_t k0, k1; };
   struct Waker;
   struct Dormancy;
@@ -208,12 +218,14 @@ class World {
   void sanitize(float h);
   void solve(std::int64_t n, bool first, bool odd);
   void build_listed();
+  void list_schedule(Schedule& sc, bool backward, const Extent& e);
+  void emit_by_level(Schedule& sc, std::int32_t levels);
   void build_active();
+  void filter_dormant(Schedule& sc);
   void count_sleep(std::size_t node, int d_awake, int d_asleep);
   void count_all_sleep();
-  void sort_by_level(std::int32_t from, std::int32_t levels);
   template <class C>
-  void solve_run(std::vector<C>& v, const Run& r, bool first, bool reverse, const Solve& s);
+  void solve_batch(std::vector<C>& v, const std::int32_t* from, const std::int32_t* to, bool first, const Solve& s);
 
   WorldConfig config_;
   std::vector<glm::vec2> x_, xp_, rest_;
@@ -228,20 +240,20 @@ class World {
   Kinds::Stores stores_;
   std::vector<Run> runs_;
   // The records a substep solves: enabled, condition true, not dormant, in
-  // creation order per run. Rebuilt only when one of those can have changed
-  // (an add, edit, enable, flight, condition change, sleep or wake), so the
-  // sweeps run over plain index lists instead of testing every record.
-  // listed_ holds every enabled record whose condition holds, by level;
-  // active_ is listed_ less the dormant records, filtered again whenever a
+  // batches by level (forward sweeps, then backward ones). Rebuilt only when
+  // one of those can have changed (an add, edit, enable, flight, condition
+  // change, sleep or wake), so the sweeps run over plain index lists instead
+  // of testing every record. The active lists are filtered again whenever a
   // node falls asleep or wakes (per record counts of its free nodes awake and
   // asleep make that a pass over bytes, not over the records' links).
-  std::vector<std::int32_t> listed_, active_;
+  std::array<Schedule, 2> sched_;
   bool active_dirty_ = true, sleep_changed_ = true;
   std::vector<std::int32_t> rec_awake_, rec_asleep_;  // per record (kind_base_ + index)
   std::array<std::int32_t, Kinds::size + 1> kind_base_{};
-  // build_active's scratch: per node the highest level that read / wrote it
-  // in the run being listed (valid where lv_gen_ is the run's generation).
-  std::vector<std::int32_t> lv_read_, lv_write_, lv_level_, lv_count_, lv_sorted_;
+  // build_listed's scratch: per node the highest level that read / wrote it
+  // in the schedule being listed (valid where lv_gen_ is its generation).
+  std::vector<std::int32_t> lv_read_, lv_write_, lv_count_;
+  std::vector<Leveled> lv_items_, lv_sorted_;
   std::vector<std::uint32_t> lv_gen_;
   std::uint32_t lv_generation_ = 0;
   std::vector<Morph> morphs_;
@@ -251,7 +263,7 @@ class World {
   // Sleeping, per node (particles, then scalars): substeps in a row at rest,
   // asleep, moving this substep. A sleeping node is immovable to constraints
   // (wk_ = 0) until a moving neighbour or a write wakes it; a record whose
-  // nodes all sleep is dormant: left out of active_.
+  // nodes all sleep is dormant: left out of the active lists.
   std::vector<std::uint16_t> calm_;
   std::vector<std::uint8_t> asleep_, moving_;
   std::vector<float> wk_, swk_;            // inverse masses the kernels see

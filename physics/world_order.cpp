@@ -1,14 +1,19 @@
 // World: which records a substep solves, and in what order.
 //
 // Gauss-Seidel is sequential only where records share a node: two records
-// that touch disjoint particles give the same bits in either order. So each
-// run is listed by *level* (a record's level is one more than that of any
-// earlier record of the run it conflicts with: it reads what the other
-// writes, or writes what the other reads), in creation order within a level.
-// Every node then sees the same operations in the same order as in creation
-// order, forward and backward, so the result is bit-identical, while
-// consecutive records are independent and the CPU overlaps them instead of
-// waiting on one long chain (a fan's blades, each a chain of sub-blades).
+// that touch disjoint particles give the same bits in either order. The
+// reference order of a sweep is creation order, run by run (a run is a
+// stretch of records of one kind), with runs longer than one record swept
+// backward on odd iterations when symmetric. Each direction's schedule lists
+// the records by *level* in that order: a record's level is one more than
+// that of any earlier record it conflicts with (it reads what the other
+// writes, or writes what the other reads). Within a level records are
+// independent, so they are grouped by kind into batches, solved back to back
+// by one loop. Every node then sees the same operations in the same order as
+// in the reference order, so the result is bit-identical, while consecutive
+// records are independent and the CPU overlaps them instead of waiting on one
+// long chain (a fan's blades, each a chain of sub-blades whose hinges and
+// ranges alternate in creation order: twelve chains solved side by side).
 // This is graph colouring that keeps the solve order's meaning.
 #include <algorithm>
 
@@ -79,29 +84,80 @@ struct World::Leveller {
 };
 
 // Every record a substep may solve: enabled, its condition true (conditions
-// are evaluated once per substep, so this holds through the sweeps), by level.
+// are evaluated once per substep, so this holds through the sweeps), by level,
+// for forward sweeps and (when symmetric) backward ones.
 void World::build_listed() {
-  listed_.clear();
   const Extent e = extent();
   const std::size_t nodes = asleep_.size();
   lv_read_.resize(nodes), lv_write_.resize(nodes), lv_gen_.resize(nodes, 0);
-  for (Run& r : runs_) {
-    r.listed = static_cast<std::int32_t>(listed_.size());
-    Leveller lv{this, 0, -1, ++lv_generation_};
-    lv_level_.clear();
-    for_kind(r.kind, [&](auto& v) {
-      for (std::int32_t i = r.begin; i < r.end; ++i) {
-        const auto& c = v[static_cast<std::size_t>(i)];
-        if (!c.head.enabled || (c.head.condition >= 0 && !cond_val_[c.head.condition])) continue;
-        listed_.push_back(i);
-        lv_level_.push_back(lv.place(c, e));
-      }
-    });
-    r.listed_end = static_cast<std::int32_t>(listed_.size());
-    sort_by_level(r.listed, lv.top + 1);
-  }
+  list_schedule(sched_[0], false, e);
+  if (config_.symmetric) list_schedule(sched_[1], true, e);
   active_dirty_ = false;
   sleep_changed_ = true;
+}
+
+// One direction: each record's level in its reference order, then the records
+// by level.
+void World::list_schedule(Schedule& sc, bool backward, const Extent& e) {
+  Leveller lv{this, 0, -1, ++lv_generation_};
+  lv_items_.clear();
+  for (const Run& r : runs_) {
+    const bool back = backward && r.end - r.begin > 1;
+    for_kind(r.kind, [&](auto& v) {
+      for (std::int32_t k = 0; k < r.end - r.begin; ++k) {
+        const std::int32_t i = back ? r.end - 1 - k : r.begin + k;
+        const auto& c = v[static_cast<std::size_t>(i)];
+        if (!c.head.enabled || (c.head.condition >= 0 && !cond_val_[c.head.condition])) continue;
+        lv_items_.push_back({lv.place(c, e), r.kind, i});
+      }
+    });
+  }
+  emit_by_level(sc, lv.top + 1);
+}
+
+// Stable counting sort of lv_items_ by (level, kind) into the schedule's
+// batches. A level starts with the kind the one before ended with, so one
+// batch carries on across levels (a chain of alternating kinds gives a batch
+// per kind and level pair, not per record).
+void World::emit_by_level(Schedule& sc, std::int32_t levels) {
+  constexpr std::size_t K = Kinds::size;
+  const std::size_t n = lv_items_.size();
+  auto key = [&](const Leveled& l) { return static_cast<std::size_t>(l.level) * K + l.kind; };
+  lv_count_.assign(static_cast<std::size_t>(std::max(levels, 1)) * K + 1, 0);
+  for (const Leveled& l : lv_items_) ++lv_count_[key(l) + 1];
+  for (std::size_t b = 1; b < lv_count_.size(); ++b) lv_count_[b] += lv_count_[b - 1];
+  lv_sorted_.resize(n);
+  {
+    std::vector<std::int32_t>& at = lv_count_;  // bucket starts, advanced while filling
+    for (const Leveled& l : lv_items_) lv_sorted_[static_cast<std::size_t>(at[key(l)]++)] = l;
+  }
+  // lv_count_[b] is now the end of bucket b (and the start of bucket b + 1).
+  sc.listed.clear();
+  sc.listed_batches.clear();
+  auto bucket = [&](std::size_t b) {
+    const std::int32_t from = b == 0 ? 0 : lv_count_[b - 1], to = lv_count_[b];
+    if (from == to) return;
+    const auto kind = lv_sorted_[static_cast<std::size_t>(from)].kind;
+    const auto begin = static_cast<std::int32_t>(sc.listed.size());
+    for (std::int32_t k = from; k < to; ++k) sc.listed.push_back(lv_sorted_[static_cast<std::size_t>(k)].index);
+    if (!sc.listed_batches.empty() && sc.listed_batches.back().kind == kind)
+      sc.listed_batches.back().end = static_cast<std::int32_t>(sc.listed.size());
+    else
+      sc.listed_batches.push_back({kind, begin, static_cast<std::int32_t>(sc.listed.size())});
+  };
+  std::size_t last = K;  // the kind the previous level ended with (none yet)
+  for (std::size_t l = 0; l < static_cast<std::size_t>(std::max(levels, 0)); ++l) {
+    if (last < K) bucket(l * K + last);
+    std::size_t end_kind = last;
+    for (std::size_t k = 0; k < K; ++k) {
+      if (k == last) continue;
+      const std::size_t b = l * K + k;
+      if ((b == 0 ? 0 : lv_count_[b - 1]) == lv_count_[b]) continue;
+      bucket(b);
+      end_kind = k;
+    }
+    last = end_kind;
+  }
 }
 
 // What the sweeps solve: the listed records less the dormant ones (no free
@@ -110,20 +166,31 @@ void World::build_listed() {
 // keeps its order's meaning.
 void World::build_active() {
   if (active_dirty_) build_listed();
-  active_.clear();
+  filter_dormant(sched_[0]);
+  if (config_.symmetric) filter_dormant(sched_[1]);
+  sleep_changed_ = false;
+}
+
+void World::filter_dormant(Schedule& sc) {
+  sc.active.clear();
+  sc.active_batches.clear();
   const std::int32_t* const awake = rec_awake_.data();
   const std::int32_t* const asleep = rec_asleep_.data();
-  for (Run& r : runs_) {
-    r.act = static_cast<std::int32_t>(active_.size());
-    const std::int32_t base = kind_base_[r.kind];
-    for (std::int32_t k = r.listed; k < r.listed_end; ++k) {
-      const std::int32_t i = listed_[static_cast<std::size_t>(k)];
+  for (const Batch& b : sc.listed_batches) {
+    const std::int32_t base = kind_base_[b.kind];
+    const auto begin = static_cast<std::int32_t>(sc.active.size());
+    for (std::int32_t k = b.begin; k < b.end; ++k) {
+      const std::int32_t i = sc.listed[static_cast<std::size_t>(k)];
       if (sleepers_ > 0 && awake[base + i] == 0 && asleep[base + i] > 0) continue;
-      active_.push_back(i);
+      sc.active.push_back(i);
     }
-    r.act_end = static_cast<std::int32_t>(active_.size());
+    const auto end = static_cast<std::int32_t>(sc.active.size());
+    if (end == begin) continue;
+    if (!sc.active_batches.empty() && sc.active_batches.back().kind == b.kind)
+      sc.active_batches.back().end = end;  // a batch left out between two of one kind
+    else
+      sc.active_batches.push_back({b.kind, begin, end});
   }
-  sleep_changed_ = false;
 }
 
 // A node changed between awake and asleep: its records' counts follow.
@@ -162,19 +229,6 @@ void World::count_all_sleep() {
     }
   });
   sleep_changed_ = true;
-}
-
-// Stable counting sort of listed_[from, end) by lv_level_.
-void World::sort_by_level(std::int32_t from, std::int32_t levels) {
-  const std::size_t n = lv_level_.size();
-  if (levels <= 1 || n <= 1) return;
-  lv_count_.assign(static_cast<std::size_t>(levels) + 1, 0);
-  for (std::int32_t l : lv_level_) ++lv_count_[static_cast<std::size_t>(l) + 1];
-  for (std::size_t l = 1; l < lv_count_.size(); ++l) lv_count_[l] += lv_count_[l - 1];
-  lv_sorted_.resize(n);
-  for (std::size_t k = 0; k < n; ++k)
-    lv_sorted_[lv_count_[static_cast<std::size_t>(lv_level_[k])]++] = listed_[from + k];
-  std::copy(lv_sorted_.begin(), lv_sorted_.end(), listed_.begin() + from);
 }
 
 }  // namespace fandeck

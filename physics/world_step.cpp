@@ -10,23 +10,19 @@ namespace fandeck {
 
 // Flattened: each kind's projection inlined into its own loop (no call per record).
 template <class C>
-[[gnu::flatten]] void World::solve_run(std::vector<C>& v, const Run& r, bool first, bool reverse, const Solve& s) {
+[[gnu::flatten]] void World::solve_batch(std::vector<C>& v, const std::int32_t* from, const std::int32_t* to,
+                                         bool first, const Solve& s) {
   if constexpr (once_per_substep<C>()) {
     if (!first) return;
   }
   C* const rec = v.data();
-  const std::int32_t* const a = active_.data();
-  auto one = [&](std::int32_t i) {
-    C& c = rec[i];
-    if (!c.head.enabled) return;  // a kernel may break itself mid-substep
-    project(c, s);
-  };
   if (first)
-    for (std::int32_t k = r.act; k < r.act_end; ++k) rec[a[k]].head.lambda = rec[a[k]].head.lambda_y = 0;
-  if (reverse)
-    for (std::int32_t k = r.act_end - 1; k >= r.act; --k) one(a[k]);
-  else
-    for (std::int32_t k = r.act; k < r.act_end; ++k) one(a[k]);
+    for (const std::int32_t* k = from; k < to; ++k) rec[*k].head.lambda = rec[*k].head.lambda_y = 0;
+  for (const std::int32_t* k = from; k < to; ++k) {
+    C& c = rec[*k];
+    if (!c.head.enabled) continue;  // a kernel may break itself mid-substep
+    project(c, s);
+  }
 }
 
 void World::after_edits() {
@@ -143,10 +139,11 @@ void World::solve(std::int64_t n, bool first, bool odd) {
                 swk_.data(),  s_lo_.data(),  s_hi_.data(),  bodies_.data(), rest_.data(),
                 coeffs_.data(), calm_.data(), config_.slop, odd,           n,
                 this,         sw_.data()};
-  const bool reverse = config_.symmetric && odd;
   if (first && (active_dirty_ || sleep_changed_)) build_active();
-  for (const Run& r : runs_)
-    for_kind(r.kind, [&](auto& v) { solve_run(v, r, first, reverse && r.end - r.begin > 1, s); });
+  const Schedule& sc = sched_[config_.symmetric && odd ? 1 : 0];
+  const std::int32_t* const a = sc.active.data();
+  for (const Batch& b : sc.active_batches)
+    for_kind(b.kind, [&](auto& v) { solve_batch(v, a + b.begin, a + b.end, first, s); });
 }
 
 void World::integrate(float h) {
