@@ -120,6 +120,7 @@ void World::propagate_wake() {
     if (!moving_[n]) continue;
     for (std::uint32_t k = adj_start_[n]; k < adj_start_[n + 1]; ++k) {
       const std::uint32_t kind = adj_[k] >> 24, index = adj_[k] & 0xffffffu;
+      if (rec_asleep_[static_cast<std::size_t>(kind_base_[kind]) + index] == 0) continue;  // no sleeper on it
       for_kind(static_cast<ConstraintKind>(kind), [&](auto& v) {
         const auto& c = v[index];
         if (!c.head.enabled || (c.head.condition >= 0 && !cond_val_[c.head.condition])) return;
