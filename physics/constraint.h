@@ -87,4 +87,22 @@ inline float row(const StiffnessCoeffs& k, float C, float W, float& lambda, floa
   return dl;
 }
 
+// Packed lanes: one division or square root instruction for several
+// independent quotients. Each lane is rounded exactly as its scalar operation
+// (IEEE 754), so the bits are those of the scalar code, at a fraction of the
+// divider's time, which bounds the kernels (GCC and Clang vector extensions:
+// SSE on x86, NEON on ARM).
+typedef float Lanes4 __attribute__((vector_size(16)));
+
+// Two XPBD rows sharing W and stiffness (a 2-D goal), as row() twice.
+inline glm::vec2 row2(const StiffnessCoeffs& k, glm::vec2 C, float W, float& lx, float& ly, glm::vec2 dC) {
+  if (k.lerp) return {-k.k * C.x / W, -k.k * C.y / W};
+  const float den = W * (1 + k.gamma + k.a);
+  const Lanes4 num{-C.x - k.a * W * lx - k.gamma * dC.x, -C.y - k.a * W * ly - k.gamma * dC.y, 1, 1};
+  const Lanes4 dl = num / Lanes4{den, den, 1, 1};
+  lx += dl[0];
+  ly += dl[1];
+  return {dl[0], dl[1]};
+}
+
 }  // namespace fandeck

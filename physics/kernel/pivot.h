@@ -41,7 +41,7 @@ inline void pin_point(ConstraintHead& h, const Solve& s, std::int32_t p, std::in
   const StiffnessCoeffs& k = s.k[h.stiffness];
   glm::vec2 dC{0, 0};
   if (k.gamma != 0) dC = (x[p] - xp[p]) - u * (x[a] - xp[a]) - t * (x[b] - xp[b]);
-  const glm::vec2 dl{row(k, C.x, W, h.lambda, dC.x), row(k, C.y, W, h.lambda_y, dC.y)};
+  const glm::vec2 dl = row2(k, C, W, h.lambda, h.lambda_y, dC);
   x[p] += w[p] * dl;
   x[a] -= (w[a] * u) * dl;
   if (b != a) x[b] -= (w[b] * t) * dl;
