@@ -172,25 +172,31 @@ void World::build_active() {
 }
 
 void World::filter_dormant(Schedule& sc) {
-  sc.active.clear();
+  sc.active.resize(sc.listed.size());
   sc.active_batches.clear();
   const std::int32_t* const awake = rec_awake_.data();
   const std::int32_t* const asleep = rec_asleep_.data();
+  const std::int32_t* const in = sc.listed.data();
+  std::int32_t* const out = sc.active.data();
+  std::int32_t end = 0;
   for (const Batch& b : sc.listed_batches) {
-    const std::int32_t base = kind_base_[b.kind];
-    const auto begin = static_cast<std::int32_t>(sc.active.size());
-    for (std::int32_t k = b.begin; k < b.end; ++k) {
-      const std::int32_t i = sc.listed[static_cast<std::size_t>(k)];
-      if (sleepers_ > 0 && awake[base + i] == 0 && asleep[base + i] > 0) continue;
-      sc.active.push_back(i);
+    const std::int32_t base = kind_base_[b.kind], begin = end;
+    if (sleepers_ == 0) {
+      for (std::int32_t k = b.begin; k < b.end; ++k) out[end++] = in[k];
+    } else {
+      for (std::int32_t k = b.begin; k < b.end; ++k) {  // branch-free compaction
+        const std::int32_t i = in[k];
+        out[end] = i;
+        end += awake[base + i] != 0 || asleep[base + i] == 0;
+      }
     }
-    const auto end = static_cast<std::int32_t>(sc.active.size());
     if (end == begin) continue;
     if (!sc.active_batches.empty() && sc.active_batches.back().kind == b.kind)
       sc.active_batches.back().end = end;  // a batch left out between two of one kind
     else
       sc.active_batches.push_back({b.kind, begin, end});
   }
+  sc.active.resize(static_cast<std::size_t>(end));
 }
 
 // A node changed between awake and asleep: its records' counts follow.
