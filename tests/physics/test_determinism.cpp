@@ -1,5 +1,6 @@
 #include <catch2/catch.hpp>
 
+#include <cmath>
 #include <random>
 
 #include "physics/angle.h"
@@ -39,6 +40,46 @@ std::uint64_t run_scene(const std::vector<std::int64_t>& chunks_us) {
   }
   return w.hash();
 }
+
+// A fan-shaped web in creation order: blades hinged on a hub (a chain
+// through it), sub-blades pinned along each blade with a slot spring each
+// (alternating runs of one record), ordering with shock between blades, a
+// finger sweeping one blade and a flick.
+std::uint64_t web_scene(int steps) {
+  WorldConfig c;
+  c.iterations = 8;
+  World w(c);
+  const int hub = w.add_particle({400, 400}, 0.005f);
+  std::vector<int> pivot, tip;
+  for (int i = 0; i < 6; ++i) {
+    const glm::vec2 u = unit_at(0.3f * static_cast<float>(i));
+    pivot.push_back(w.add_particle(glm::vec2{400, 400} + 2.0f * u, 1));
+    tip.push_back(w.add_particle(glm::vec2{400, 400} + 200.0f * u, 1));
+    w.add(Distance{.a = pivot[i], .b = tip[i], .rest = 198});
+  }
+  for (int i = 0; i < 6; ++i) w.add(Hinge{.p = pivot[i], .a = hub}, Stiffness::spring(30));
+  for (int i = 0; i < 6; ++i)
+    for (int j = 0; j < 3; ++j) {
+      const glm::vec2 on = w.x(tip[i]);
+      const int q = w.add_particle(on, 2), r = w.add_particle(on + glm::vec2{60, 10.0f * j}, 2);
+      w.add(Distance{.a = q, .b = r, .rest = 61});
+      w.add(Pivot{.p = q, .a = pivot[i], .b = tip[i], .t = 1});
+      w.add(AngleRange{.p = q, .q = r, .r0 = pivot[i], .r1 = tip[i], .lo = 0.2f * j, .hi = 0.2f * j, .hinged = true},
+            Stiffness::spring(3, 0.6f));
+    }
+  for (int i = 0; i + 1 < 6; ++i)
+    w.add(AngleRange{.p = pivot[i + 1], .q = tip[i + 1], .r0 = pivot[i], .r1 = tip[i], .lo = 0.1f, .hi = kPi,
+                     .shock = true, .hinged = true});
+  const ConstraintId g = add_grip(w);
+  grip(w, g, pivot[2], tip[2], w.x(tip[2]), w.x(tip[2]), true);
+  const glm::vec2 at = w.x(tip[2]);
+  for (int k = 0; k < steps; ++k) {
+    if (k < steps / 2) move_grip(w, g, at + glm::vec2{40 * std::sin(0.05f * k), 40 * std::sin(0.03f * k)});
+    if (k == steps / 2) release_grip(w, g, {300, -200});
+    w.step();
+  }
+  return w.hash();
+}
 }  // namespace
 
 TEST_CASE("the same inputs give bit-identical positions, run to run", "[determinism]") {
@@ -63,4 +104,13 @@ TEST_CASE("advance_to_us runs floor(t * hz) steps and never runs backwards", "[d
   CHECK(w.steps() == 121);
   // A stall (or a bogus timestamp) does not make the world spiral.
   CHECK(w.advance_to_us(std::int64_t(1) << 60) == w.config().max_catch_up_steps);
+}
+
+// The bits of the engine as it solved in plain creation order (main at
+// fe42485, before the levelled schedule across runs; x86-64, glibc's libm):
+// reordering independent records, batching them by kind or packing divisions
+// must not change a single bit. A change that means to change the physics
+// updates this value and says why.
+TEST_CASE("the levelled solve order gives the bits of plain creation order", "[determinism]") {
+  CHECK(web_scene(600) == 0xd9590bc49714dc9aull);
 }
