@@ -125,8 +125,8 @@ TEST_CASE("The GPU path draws the CPU's picture of a fully bloomed fan at 4K, ed
 // cut differently: a tenth of a level before rounding), except for pinholes:
 // single pixels that no piece covers where the visibility cuts of several
 // shapes meet (a whole repaint has them too, in other places, and shows the
-// frame before through them). Measured: at most 2.1e-4 of the pixels off
-// by more than one level (mean 0.10 of a level); allowed: 5e-4.
+// frame before through them). Measured: at most 5.5e-5 of the pixels off
+// by more than one level on this tour (2.1e-4 on the tour before); allowed: 5e-4.
 TEST_CASE("Repainting only what changed gives the picture of repainting every frame whole", "[gpu]") {
   auto partial = test::gpu_offscreen(1280, 800);
   if (!partial) return;
