@@ -31,6 +31,15 @@ Stiffness grid_pull(float s, float seconds) {
   return Stiffness::spring(pace.hz, 0.15f + 0.85f * std::clamp(s, 0.0f, 1.0f));
 }
 
+// A spring whose step response first meets its goal after `seconds` (and,
+// with zeta < 1, would then overshoot it: at a bound it stops there), with
+// the air's damping (which slows scalars too) counted in zeta.
+Stiffness arrive(float seconds, float zeta, float air_per_s) {
+  zeta = std::clamp(zeta, 0.05f, 0.95f);
+  const float omega = (kPi - std::acos(zeta)) / (std::sqrt(1 - zeta * zeta) * std::max(seconds, 0.01f));
+  return Stiffness::spring(omega / (2 * kPi), std::max(zeta - 0.5f * air_per_s / omega, 0.0f));
+}
+
 // An angle range from r0->r1 to p->q (both on hinges), optionally scaled by a scalar.
 AngleRange range(int p, int q, float lo, float hi, int s = -1, float lo_s = 0, float hi_s = 0) {
   return {.p = p, .q = q, .r0 = -1, .r1 = -1, .lo = lo, .hi = hi, .scalar = s, .lo_per_scalar = lo_s,
@@ -89,7 +98,7 @@ void Fan::declare() {
                             rule(k == 0 ? Rule::pinned : Rule::anchored));
   // OpenState.Relax[1, !cover.IsTouched] drifts toward its goal (the cover's
   // pairs below push it while the cover is touched); each bloom alike.
-  const Stiffness drift = Stiffness::settle(P.drift_s);
+  const Stiffness drift = arrive(P.drift_s, P.drift_zeta, P.damping_per_s);
   open_goal_ = world_.add(ScalarGoal{.s = open_, .goal = 1}, drift, rule(Rule::anchored));
   for (Blade& b : blades_) b.bloom_goal = world_.add(ScalarGoal{.s = b.bloom, .goal = 0}, drift);
   for (int i = 0; i < n; ++i) declare_blade(i);
@@ -114,8 +123,8 @@ void Fan::declare() {
     for (int sb : b.sub_body) {
       const int q = world_.body(sb).first;
       AngleRange lo = ordering(range(q, q + 1, 0, kPi, b.bloom, rad(P.sub_min_deg)));
-      AngleRange hi = ordering(range(q, q + 1, -0.5f * kPi, rad(P.closed_deg), b.bloom, 0,
-                                     rad(P.sub_max_deg + further - P.closed_deg)));
+      AngleRange hi = ordering(range(q, q + 1, -0.5f * kPi, rad(P.sub_closed_deg), b.bloom, 0,
+                                     rad(P.sub_max_deg + further - P.sub_closed_deg)));
       lo.r0 = hi.r0 = r0, lo.r1 = hi.r1 = r0 + 1;
       b.sub_order.push_back(world_.add(lo, Stiffness::rigid(), rule(Rule::ordered)));
       b.sub_order.push_back(world_.add(hi, Stiffness::rigid(), rule(Rule::blooming, i)));
@@ -139,10 +148,22 @@ void Fan::declare() {
     keep.r0 = ring_, keep.r1 = cover_tip_;
     b.lock = world_.add(keep, lock, rule(Rule::locked, i));
     b.turn = world_.add(range(b.pivot, b.tip, 0, 0), turn, rule(Rule::turning, i));
+    // The grid pulls every particle of the family (folded, to its place in
+    // the cell) by its own mass: a pull on the blade alone dragged its eight
+    // sub-blades as well, five times the mass it was tuned for, and the
+    // strongest slider overshot the cell by 25 px.
     for (int k = 0; k < 2; ++k) {
       b.hold[k] = world_.add(PointGoal{.p = b.pivot + k}, grid, rule(Rule::grid));
       b.edge[k] = world_.add(Bounds{.p = b.pivot + k}, edge, rule(Rule::loose, i));
     }
+    // ...and turns it to the cell's angle about its centre: the pulls on its
+    // ends alone slid a blade pointing away from its cell there as a stuck
+    // rod (a reoriented blade, level the other way), which then flipped.
+    AngleRange level = range(b.pivot, b.tip, 0, 0);
+    level.hinged = false;
+    b.level = world_.add(level, grid, rule(Rule::grid));
+    for (int sb : b.sub_body)
+      for (int k = 0; k < 2; ++k) b.sub_hold.push_back(world_.add(PointGoal{.p = world_.body(sb).first + k}, grid, rule(Rule::grid)));
     b.flight = add_flight(world_, b.body, true);
     for (int sb : b.sub_body) b.sub_flight.push_back(add_flight(world_, sb, true));
   }
@@ -345,7 +366,7 @@ void Fan::tap(Part part, std::int64_t t_us) {  // toggle a drift goal: open stat
   if (cover) reorient(-1, t_us);
   ScalarGoal& g = world_.get<ScalarGoal>(cover ? open_goal_ : blades_[part.blade].bloom_goal);
   g.goal = g.goal > 0.5f ? 0.0f : 1.0f;
-  if (!cover && g.goal > 0.5f) blades_[part.blade].bloomed_at = ++blooms_;
+  if (!cover && g.goal > 0.5f) blades_[part.blade].bloomed_at = ++blooms_, blades_[part.blade].unfolding = true;
   if (cover) capture_group(true);
 }
 

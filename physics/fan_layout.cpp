@@ -128,7 +128,9 @@ Pose Fan::cell(int i) const {
 }
 
 // The screen's edge holds loose blades in (half a blade's width inside); in
-// the grid, each blade is pulled to its cell.
+// the grid, each blade is pulled to its cell, its sub-blades folded on it
+// (setting a goal wakes its particle: asleep, a sub-blade is immovable and
+// its hinge would hold the blade in its old cell).
 void Fan::place_cells() {
   const float m = 0.5f * params_.blade_width;
   const glm::vec2 lo{m, m}, hi = glm::max(size_ - m, lo);
@@ -137,13 +139,13 @@ void Fan::place_cells() {
     for (int k = 0; k < 2; ++k) {
       Bounds& e = world_.get<Bounds>(b.edge[k]);
       e.lo = lo, e.hi = hi;
-      if (grid_) world_.get<PointGoal>(b.hold[k]).goal = world_.posed(b.body, k, cell(i));
     }
-    // The pull wakes the blade, not its sub-blades: asleep, they are
-    // immovable, and their hinges would hold the blade in its old cell.
-    if (grid_)
-      for (int sb : b.sub_body)
-        for (int q = world_.body(sb).first, e = q + 2; q < e; ++q) world_.set_velocity(q, world_.velocity(q));
+    if (!grid_) continue;
+    const Pose at = cell(i), fold{at.position + sub_hinge() * params_.blade_length * unit_at(at.angle), at.angle};
+    for (int k = 0; k < 2; ++k) world_.get<PointGoal>(b.hold[k]).goal = world_.posed(b.body, k, at);
+    aim(b.level, at.angle);
+    for (std::size_t j = 0; j < b.sub_hold.size(); ++j)
+      world_.get<PointGoal>(b.sub_hold[j]).goal = world_.posed(b.sub_body[j / 2], static_cast<int>(j % 2), fold);
   }
 }
 

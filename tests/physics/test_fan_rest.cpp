@@ -118,7 +118,10 @@ TEST_CASE("turning the grid on with the fan's ring off the screen's edge brings 
     worst = std::max(worst, fan.world().kinetic_energy());
   }
   INFO("peak kinetic energy " << worst);
-  CHECK(worst < 1e9);  // from on screen a grid flight peaks at 2e8..4e8; off it, 6e8
+  // The grid pulls each sub-blade too (a family weighs five blades): from on
+  // screen a grid flight peaks at 4e8..8e8, from off it 1.7e9 (the fault
+  // peaked at 6.7e9 and never settled).
+  CHECK(worst < 4e9);
   CHECK(fan.at_rest());
   for (int i = 0; i < fan.blade_count(); ++i) {
     const auto [a, b] = fan.particles({Part::Kind::blade, i});
