@@ -123,8 +123,8 @@ void Fan::declare() {
     for (int sb : b.sub_body) {
       const int q = world_.body(sb).first;
       AngleRange lo = ordering(range(q, q + 1, 0, kPi, b.bloom, rad(P.sub_min_deg)));
-      AngleRange hi = ordering(range(q, q + 1, -0.5f * kPi, rad(P.sub_closed_deg), b.bloom, 0,
-                                     rad(P.sub_max_deg + further - P.sub_closed_deg)));
+      AngleRange hi = ordering(range(q, q + 1, -0.5f * kPi, rad(P.closed_deg), b.bloom, 0,
+                                     rad(P.sub_max_deg + further - P.closed_deg)));
       lo.r0 = hi.r0 = r0, lo.r1 = hi.r1 = r0 + 1;
       b.sub_order.push_back(world_.add(lo, Stiffness::rigid(), rule(Rule::ordered)));
       b.sub_order.push_back(world_.add(hi, Stiffness::rigid(), rule(Rule::blooming, i)));
@@ -366,7 +366,7 @@ void Fan::tap(Part part, std::int64_t t_us) {  // toggle a drift goal: open stat
   if (cover) reorient(-1, t_us);
   ScalarGoal& g = world_.get<ScalarGoal>(cover ? open_goal_ : blades_[part.blade].bloom_goal);
   g.goal = g.goal > 0.5f ? 0.0f : 1.0f;
-  if (!cover && g.goal > 0.5f) blades_[part.blade].bloomed_at = ++blooms_, blades_[part.blade].unfolding = true;
+  if (!cover && g.goal > 0.5f) blades_[part.blade].bloomed_at = ++blooms_, blades_[part.blade].slotted = true;
   if (cover) capture_group(true);
 }
 

@@ -46,18 +46,13 @@ struct FanParams {
   // while opening or closing no further apart than max_deg; closed: stacked
   // within closed_deg. Open and at rest, a blade stays where it is put.
   float open_deg = 12, min_deg = 6, max_deg = 20, closed_deg = 0.5f;
-  // The same for sub-blades, but bloomed; folded, they lie on their blade
-  // within sub_closed_deg (0.5 degrees of slack let them ring on under a
-  // blade that had stopped, for half a second; none at all, a rigid point
-  // that the ordering's shock solves both ways, held a closed stack's first
-  // blade back from the cover that opens it).
-  float sub_open_deg = 15, sub_min_deg = 6, sub_max_deg = 18, sub_closed_deg = 0.1f;
+  float sub_open_deg = 15, sub_min_deg = 6, sub_max_deg = 18;  // the same for sub-blades, but bloomed
   float sub_first_deg = 30;  // the first stands this far off its blade: clear of it, so it shows
   float spread_hz = 3, spread_zeta = 0.6f;  // spacing and grouping springs: the jiggle that settles
   // Open/close and bloom drift: the open state (a bloom) reaches its end in
   // drift_s and stops there, at its bound (the paper's OpenState += .01 until
   // it is 0 or 1): a spring that only nears its goal crept on for a second.
-  float drift_s = 0.5f, drift_zeta = 0.8f;
+  float drift_s = 0.7f, drift_zeta = 0.8f;
   float damping_per_s = 4;       // air: a flicked blade glides |v| / damping px
   // The paper's design-time sliders, strength in [0, 1] (1 = rigid); exposed
   // in the TOML config. Lower is softer and bouncier.
@@ -136,7 +131,7 @@ class Fan {
     Flight flight;
     std::vector<Flight> sub_flight;  // folded along, so they bring no swing of their own
     bool was_seated = true, docking = false, strayed = false;  // strayed: taken away since torn off
-    bool unfolding = false;  // bloomed, its sub-blades still on their way to their slots
+    bool slotted = false;  // bloomed, and no sub-blade leafed since: they keep to their slots
     float grid_rel = 0;  // angle from the cover before the grid (undo)
     int bloomed_at = 0;  // the count of blooms when it last bloomed: the latest is drawn on top
     std::vector<int> sub_body;
@@ -168,7 +163,6 @@ class Fan {
   void after_cover_release();
   void anchor_here();
   void on_step();
-  bool family_rests(int blade) const;
   void capture_lock();
   void capture_group(bool even);
   void aim(ConstraintId id, float angle);

@@ -1,10 +1,6 @@
 // Fan: flights home. A blade docks by telekinesis from where (and how fast)
 // it is, lands when it arrives; each step reads what the last one set off
 // (a hinge that broke, a flight that arrived).
-#include <cmath>
-
-#include <glm/geometric.hpp>
-
 #include "physics/angle.h"
 #include "physics/fan.h"
 #include "physics/fan_carry.h"
@@ -29,20 +25,6 @@ void Fan::land_all(int i) {
   world_.conditions_changed();
 }
 
-// A bloomed family has come to rest: its sub-blades are at their slots, and
-// slow (not asleep: what happens once the fan sleeps waits for a write).
-bool Fan::family_rests(int i) const {
-  const Blade& b = blades_[i];
-  const float blade = angle({Part::Kind::blade, i}), near = 0.25f * kPi / 180, slow = world_.config().sleep_speed;
-  for (std::size_t j = 0; j < b.sub_body.size(); ++j) {
-    const float slot = (params_.sub_first_deg + params_.sub_open_deg * static_cast<float>(j)) * kPi / 180;
-    const int q = world_.body(b.sub_body[j]).first;
-    const float at = wrapped_difference(angle({Part::Kind::sub_blade, i, static_cast<int>(j)}), blade);
-    if (std::fabs(at - slot) > near || glm::length(world_.velocity(q + 1)) > slow) return false;
-  }
-  return true;
-}
-
 // After each step: a hinge that broke is a blade torn off; a docking blade
 // that arrived is seated on the ring.
 void Fan::on_step() {
@@ -50,10 +32,6 @@ void Fan::on_step() {
   for (int i = 0; i < blade_count(); ++i) {
     Blade& b = blades_[i];
     if (b.was_seated && !seated(i)) torn(i);
-    if (b.unfolding && world_.scalar(b.bloom) >= 0.999f && family_rests(i)) {
-      b.unfolding = false;
-      world_.conditions_changed();
-    }
     if (b.docking && arrived(world_, b.flight)) {
       land_all(i);
       seat(i, true);

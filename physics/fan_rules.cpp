@@ -56,10 +56,10 @@ bool Fan::holds(Rule r, int i) const {
     // 500 px outside it kicked it in at 10^4 px/s, against the flight.
     case Rule::loose: return !seated(i) && !blades_[i].docking && !grid_;
     case Rule::grid: return grid_;
-    // The bloom stops at its end; its slot springs stay until the sub-blades
-    // have followed (or a finger takes one): off at once, they left them
-    // gliding to wherever their swing ran out.
-    case Rule::blooming: return magic_ && (blooming() || blades_[i].unfolding);
+    // The bloom stops at its end; its slot springs stay until a finger
+    // leafs a sub-blade (then they lie where they are put): off at once,
+    // they left the sub-blades gliding to wherever their swing ran out.
+    case Rule::blooming: return magic_ && (blooming() || blades_[i].slotted);
     case Rule::anchored: return cover_fingers() == 0 && reorient_ < 0;
     case Rule::pinned: return cover_fingers() == 0;
   }
@@ -133,7 +133,7 @@ void Fan::weigh_held() {
       const bool sub = held({Part::Kind::sub_blade, i, static_cast<int>(k)});
       weigh(b.sub_order[2 * k], sub, up), weigh(b.sub_order[2 * k + 1], sub, up);
       up = sub;
-      if (sub) blades_[i].unfolding = false;  // leafed: where the finger puts it
+      if (sub) blades_[i].slotted = false;  // leafed: where the finger puts it
     }
   }
 }
