@@ -148,26 +148,30 @@ void Fan::declare() {
     keep.r0 = ring_, keep.r1 = cover_tip_;
     b.lock = world_.add(keep, lock, rule(Rule::locked, i));
     b.turn = world_.add(range(b.pivot, b.tip, 0, 0), turn, rule(Rule::turning, i));
-    // The grid pulls every particle of the family (folded, to its place in
-    // the cell) by its own mass: a pull on the blade alone dragged its eight
-    // sub-blades as well, five times the mass it was tuned for, and the
-    // strongest slider overshot the cell by 25 px.
-    for (int k = 0; k < 2; ++k) {
-      b.hold[k] = world_.add(PointGoal{.p = b.pivot + k}, grid, rule(Rule::grid));
-      b.edge[k] = world_.add(Bounds{.p = b.pivot + k}, edge, rule(Rule::loose, i));
-    }
-    // ...and turns it to the cell's angle about its centre: the pulls on its
-    // ends alone slid a blade pointing away from its cell there as a stuck
-    // rod (a reoriented blade, level the other way), which then flipped.
-    AngleRange level = range(b.pivot, b.tip, 0, 0);
-    level.hinged = false;
-    b.level = world_.add(level, grid, rule(Rule::grid));
-    for (int sb : b.sub_body)
-      for (int k = 0; k < 2; ++k) b.sub_hold.push_back(world_.add(PointGoal{.p = world_.body(sb).first + k}, grid, rule(Rule::grid)));
+    for (int k = 0; k < 2; ++k) b.edge[k] = world_.add(Bounds{.p = b.pivot + k}, edge, rule(Rule::loose, i));
+    declare_grid(i, grid);
     b.flight = add_flight(world_, b.body, true);
     for (int sb : b.sub_body) b.sub_flight.push_back(add_flight(world_, sb, true));
   }
   relink();
+}
+
+// The grid pulls every particle of a family (folded, to its place in the
+// cell) by its own mass: a pull on the blade alone dragged its eight
+// sub-blades as well, five times the mass it was tuned for, and the
+// strongest slider overshot the cell by 25 px. It turns the blade to the
+// cell's angle about its centre: pulled by its ends alone, a blade pointing
+// away from its cell (re-oriented, level the other way) slid there as a
+// stuck rod, then flipped.
+void Fan::declare_grid(int i, Stiffness grid) {
+  Blade& b = blades_[i];
+  for (int k = 0; k < 2; ++k) b.hold[k] = world_.add(PointGoal{.p = b.pivot + k}, grid, rule(Rule::grid));
+  AngleRange level = range(b.pivot, b.tip, 0, 0);
+  level.hinged = false;
+  b.level = world_.add(level, grid, rule(Rule::grid));
+  for (int sb : b.sub_body)
+    for (int k = 0; k < 2; ++k)
+      b.sub_hold.push_back(world_.add(PointGoal{.p = world_.body(sb).first + k}, grid, rule(Rule::grid)));
 }
 
 // A blade's springs: its even slot from the cover (while the fan opens or

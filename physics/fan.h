@@ -146,6 +146,7 @@ class Fan {
   void declare();  // the table
   void declare_blade(int i);
   void declare_subs(int i);
+  void declare_grid(int i, Stiffness grid);
   bool holds(Rule r, int blade) const;
   int rule(Rule r, int blade = -1);
   int add_blade_body(glm::vec2 pivot, float angle, float length, float inverse_mass);
