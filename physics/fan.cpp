@@ -156,24 +156,6 @@ void Fan::declare() {
   relink();
 }
 
-// The grid pulls every particle of a family (folded, to its place in the
-// cell) by its own mass: a pull on the blade alone dragged its eight
-// sub-blades as well, five times the mass it was tuned for, and the
-// strongest slider overshot the cell by 25 px. It turns the blade to the
-// cell's angle about its centre: pulled by its ends alone, a blade pointing
-// away from its cell (re-oriented, level the other way) slid there as a
-// stuck rod, then flipped.
-void Fan::declare_grid(int i, Stiffness grid) {
-  Blade& b = blades_[i];
-  for (int k = 0; k < 2; ++k) b.hold[k] = world_.add(PointGoal{.p = b.pivot + k}, grid, rule(Rule::grid));
-  AngleRange level = range(b.pivot, b.tip, 0, 0);
-  level.hinged = false;
-  b.level = world_.add(level, grid, rule(Rule::grid));
-  for (int sb : b.sub_body)
-    for (int k = 0; k < 2; ++k)
-      b.sub_hold.push_back(world_.add(PointGoal{.p = world_.body(sb).first + k}, grid, rule(Rule::grid)));
-}
-
 // A blade's springs: its even slot from the cover (while the fan opens or
 // closes) and its grouping goal, the angle it was left at (open): the
 // rivet's friction, so turning the cover alone still opens and closes the
@@ -190,10 +172,11 @@ void Fan::declare_blade(int i) {
   b.group = world_.add(range(b.pivot, b.tip, 0, 0), spread, rule(Rule::grouped, i));
 }
 
-// Sub-blades: hinged on their blade, spaced by the bloom while it blooms or folds.
+// Sub-blades: hinged on their blade, each at its place on it times the bloom
+// (even slots while it blooms or folds, where it was left once bloomed).
 void Fan::declare_subs(int i) {
   const FanParams& P = params_;
-  const Blade& b = blades_[i];
+  Blade& b = blades_[i];
   const Stiffness spread = Stiffness::spring(P.spread_hz, P.spread_zeta);
   for (std::size_t j = 0; j < b.sub_body.size(); ++j) {
     const int q = world_.body(b.sub_body[j]).first;
@@ -201,7 +184,7 @@ void Fan::declare_subs(int i) {
     const float bloomed = rad(P.sub_first_deg + P.sub_open_deg * static_cast<float>(j));
     AngleRange slot = range(q, q + 1, 0, 0, b.bloom, bloomed, bloomed);
     slot.r0 = b.pivot, slot.r1 = b.tip;
-    world_.add(slot, spread, rule(Rule::blooming, i));
+    b.sub_slot.push_back(world_.add(slot, spread, rule(Rule::family, i)));
   }
 }
 
@@ -266,6 +249,7 @@ void Fan::let_go(Finger& f, glm::vec2 v) {
   arm_breaks();
   if (part.kind == Part::Kind::cover && cover_fingers() == 0) after_cover_release();
   if (part.kind != Part::Kind::cover) capture_group(false);  // the new grouping
+  if (part.kind == Part::Kind::sub_blade) capture_family(part.blade, false);
 }
 
 void Fan::after_cover_release() {
@@ -370,7 +354,7 @@ void Fan::tap(Part part, std::int64_t t_us) {  // toggle a drift goal: open stat
   if (cover) reorient(-1, t_us);
   ScalarGoal& g = world_.get<ScalarGoal>(cover ? open_goal_ : blades_[part.blade].bloom_goal);
   g.goal = g.goal > 0.5f ? 0.0f : 1.0f;
-  if (!cover && g.goal > 0.5f) blades_[part.blade].bloomed_at = ++blooms_, blades_[part.blade].slotted = true;
+  if (!cover && g.goal > 0.5f) blades_[part.blade].bloomed_at = ++blooms_, capture_family(part.blade, true);
   if (cover) capture_group(true);
 }
 

@@ -127,6 +127,22 @@ Pose Fan::cell(int i) const {
   return {{x0 + 0.5f * cw, y0 + 0.5f * (ch + L)}, -0.5f * kPi};
 }
 
+// The grid pulls every particle of a family (folded, to its place in the
+// cell) by its own mass: a pull on the blade alone dragged its eight
+// sub-blades as well, five times the mass it was tuned for, and the
+// strongest slider overshot the cell by 25 px. It turns the blade to the
+// cell's angle about its centre: pulled by its ends alone, a blade pointing
+// away from its cell (re-oriented, level the other way) slid there as a
+// stuck rod, then flipped.
+void Fan::declare_grid(int i, Stiffness grid) {
+  Blade& b = blades_[i];
+  for (int k = 0; k < 2; ++k) b.hold[k] = world_.add(PointGoal{.p = b.pivot + k}, grid, rule(Rule::grid));
+  b.level = world_.add(AngleRange{.p = b.pivot, .q = b.tip}, grid, rule(Rule::grid));  // from the x axis
+  for (int sb : b.sub_body)
+    for (int k = 0; k < 2; ++k)
+      b.sub_hold.push_back(world_.add(PointGoal{.p = world_.body(sb).first + k}, grid, rule(Rule::grid)));
+}
+
 // The screen's edge holds loose blades in (half a blade's width inside); in
 // the grid, each blade is pulled to its cell, its sub-blades folded on it
 // (setting a goal wakes its particle: asleep, a sub-blade is immovable and
