@@ -49,7 +49,10 @@ struct FanParams {
   float sub_open_deg = 15, sub_min_deg = 6, sub_max_deg = 18;  // the same for sub-blades, but bloomed
   float sub_first_deg = 30;  // the first stands this far off its blade: clear of it, so it shows
   float spread_hz = 3, spread_zeta = 0.6f;  // spacing and grouping springs: the jiggle that settles
-  float drift_s = 0.3f;          // open/close and bloom drift: 90 % in this time
+  // Open/close and bloom drift: the open state (a bloom) reaches its end in
+  // drift_s and stops there, at its bound (the paper's OpenState += .01 until
+  // it is 0 or 1): a spring that only nears its goal crept on for a second.
+  float drift_s = 0.7f, drift_zeta = 0.8f;
   float damping_per_s = 4;       // air: a flicked blade glides |v| / damping px
   // The paper's design-time sliders, strength in [0, 1] (1 = rigid); exposed
   // in the TOML config. Lower is softer and bouncier.
@@ -128,7 +131,7 @@ class Fan {
   enum class Rule : std::uint8_t { ordered, spacing, grouped, pinned, locked, turning, loose, grid, blooming, family, anchored };
   struct Blade {
     int body = -1, pivot = -1, tip = -1, bloom = -1;  // bloom: scalar
-    ConstraintId hinge, gap_min, gap_max, span, spread, group, lock, turn, hold[2], edge[2], bloom_goal;
+    ConstraintId hinge, gap_min, gap_max, span, spread, group, lock, turn, hold[2], level, edge[2], bloom_goal;
     Flight flight;
     std::vector<Flight> sub_flight;  // folded along, so they bring no swing of their own
     bool was_seated = true, docking = false, strayed = false;  // strayed: taken away since torn off
@@ -136,6 +139,7 @@ class Fan {
     int bloomed_at = 0;  // the count of blooms when it last bloomed: the latest is drawn on top
     std::vector<int> sub_body;
     std::vector<ConstraintId> sub_order;  // each sub-blade's ordering pair (min, max gap), in order
+    std::vector<ConstraintId> sub_hold;   // the grid's pull on each sub-blade's particles, pairs in order
     std::vector<ConstraintId> sub_slot;   // each sub-blade's place on the blade, times the bloom
   };
   struct Finger { int id = -1; Part part; ConstraintId grip; };  // id -1: free slot
@@ -146,6 +150,7 @@ class Fan {
   void declare();  // the table
   void declare_blade(int i);
   void declare_subs(int i);
+  void declare_grid(int i, Stiffness grid);
   bool holds(Rule r, int blade) const;
   int rule(Rule r, int blade = -1);
   int add_blade_body(glm::vec2 pivot, float angle, float length, float inverse_mass);

@@ -127,8 +127,26 @@ Pose Fan::cell(int i) const {
   return {{x0 + 0.5f * cw, y0 + 0.5f * (ch + L)}, -0.5f * kPi};
 }
 
+// The grid pulls every particle of a family (folded, to its place in the
+// cell) by its own mass: a pull on the blade alone dragged its eight
+// sub-blades as well, five times the mass it was tuned for, and the
+// strongest slider overshot the cell by 25 px. It turns the blade to the
+// cell's angle about its centre: pulled by its ends alone, a blade pointing
+// away from its cell (re-oriented, level the other way) slid there as a
+// stuck rod, then flipped.
+void Fan::declare_grid(int i, Stiffness grid) {
+  Blade& b = blades_[i];
+  for (int k = 0; k < 2; ++k) b.hold[k] = world_.add(PointGoal{.p = b.pivot + k}, grid, rule(Rule::grid));
+  b.level = world_.add(AngleRange{.p = b.pivot, .q = b.tip}, grid, rule(Rule::grid));  // from the x axis
+  for (int sb : b.sub_body)
+    for (int k = 0; k < 2; ++k)
+      b.sub_hold.push_back(world_.add(PointGoal{.p = world_.body(sb).first + k}, grid, rule(Rule::grid)));
+}
+
 // The screen's edge holds loose blades in (half a blade's width inside); in
-// the grid, each blade is pulled to its cell.
+// the grid, each blade is pulled to its cell, its sub-blades folded on it
+// (setting a goal wakes its particle: asleep, a sub-blade is immovable and
+// its hinge would hold the blade in its old cell).
 void Fan::place_cells() {
   const float m = 0.5f * params_.blade_width;
   const glm::vec2 lo{m, m}, hi = glm::max(size_ - m, lo);
@@ -137,13 +155,13 @@ void Fan::place_cells() {
     for (int k = 0; k < 2; ++k) {
       Bounds& e = world_.get<Bounds>(b.edge[k]);
       e.lo = lo, e.hi = hi;
-      if (grid_) world_.get<PointGoal>(b.hold[k]).goal = world_.posed(b.body, k, cell(i));
     }
-    // The pull wakes the blade, not its sub-blades: asleep, they are
-    // immovable, and their hinges would hold the blade in its old cell.
-    if (grid_)
-      for (int sb : b.sub_body)
-        for (int q = world_.body(sb).first, e = q + 2; q < e; ++q) world_.set_velocity(q, world_.velocity(q));
+    if (!grid_) continue;
+    const Pose at = cell(i), fold{at.position + sub_hinge() * params_.blade_length * unit_at(at.angle), at.angle};
+    for (int k = 0; k < 2; ++k) world_.get<PointGoal>(b.hold[k]).goal = world_.posed(b.body, k, at);
+    aim(b.level, at.angle);
+    for (std::size_t j = 0; j < b.sub_hold.size(); ++j)
+      world_.get<PointGoal>(b.sub_hold[j]).goal = world_.posed(b.sub_body[j / 2], static_cast<int>(j % 2), fold);
   }
 }
 
