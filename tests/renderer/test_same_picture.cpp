@@ -79,14 +79,18 @@ void check_same(Renderer& cpu, Renderer& gpu, const FanSnapshot& f, const Overla
   CHECK(d.over_16 <= over_16);
 }
 
+std::vector<TouchFrame> tour_frames() {
+  const Recording rec = read_recording(FANDECK_SOURCE_DIR "/daemon/data/tour.yml");
+  return decode_all(rec.device, rec.events);
+}
+
 }  // namespace
 
 TEST_CASE("The GPU path draws the CPU's picture on key frames of the tour", "[gpu]") {
   auto gpu = test::gpu_offscreen(1920, 1080);
   if (!gpu) return;
   auto cpu = test::cpu_offscreen(1920, 1080);
-  const Recording rec = read_recording(FANDECK_SOURCE_DIR "/daemon/data/tour.yml");
-  const std::vector<TouchFrame> frames = decode_all(rec.device, rec.events);
+  const std::vector<TouchFrame> frames = tour_frames();
   REQUIRE(frames.size() > 100);
   Table table(table_options(default_config(), 1920, 1080));
   table.advance_to(frames.front().t_us);
@@ -131,8 +135,7 @@ TEST_CASE("Repainting only what changed gives the picture of repainting every fr
   auto partial = test::gpu_offscreen(1280, 800);
   if (!partial) return;
   auto whole = test::gpu_offscreen(1280, 800);
-  const Recording rec = read_recording(FANDECK_SOURCE_DIR "/daemon/data/tour.yml");
-  const std::vector<TouchFrame> frames = decode_all(rec.device, rec.events);
+  const std::vector<TouchFrame> frames = tour_frames();
   Table table(table_options(default_config(), 1280, 800));
   table.advance_to(frames.front().t_us);
   std::int64_t repainted = 0, drawn = 0;
