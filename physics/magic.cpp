@@ -47,12 +47,7 @@ void move_grip(World& w, ConstraintId slot, glm::vec2 finger) {
 
 glm::vec2 gripped_point(const World& w, ConstraintId slot) {
   if (slot.kind != kind_of<Grab>() || !w.valid(slot)) return {0, 0};
-  const Grab& g = w.get<Grab>(slot);
-  glm::vec2 m = (1 - g.t) * w.x(g.a) + g.t * w.x(g.b);
-  const glm::vec2 d = w.x(g.b) - w.x(g.a);
-  const float l2 = glm::dot(d, d);
-  if (g.offset != 0 && l2 > 1e-12f) m += (g.offset / std::sqrt(l2)) * perp(d);
-  return m;
+  return grab_point(w.get<Grab>(slot), [&w](std::int32_t i) { return w.x(i); });
 }
 
 void release_grip(World& w, ConstraintId slot, glm::vec2 velocity) {

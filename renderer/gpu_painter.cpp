@@ -87,15 +87,9 @@ Layer GpuPainter::make(int w, int h, glm::vec2 origin, glm::vec2 axis, const std
 void GpuPainter::draw_background(int w, int h) {
   const float fw = static_cast<float>(w), fh = static_cast<float>(h);
   parts_.clear();
-  for (const Damage::Rect& r : damage_.rects()) {
-    Convex box;
-    box.n = 4;
-    const float x0 = static_cast<float>(r.x0), y0 = static_cast<float>(r.y0);
-    const float x1 = static_cast<float>(r.x1), y1 = static_cast<float>(r.y1);
-    box.v = {glm::vec2{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}};
-    box.finish();
-    parts_.push_back(box);
-  }
+  for (const Damage::Rect& r : damage_.rects())
+    parts_.push_back(box_polygon({static_cast<float>(r.x0), static_cast<float>(r.y0)},
+                                 {static_cast<float>(r.x1), static_cast<float>(r.y1)}));
   for (const Convex& q : inner_) subtract(parts_, q, scratch_, 48 + damage_.rects().size());
   verts_.clear(), indices_.clear();
   const glm::vec2 cell{fw / kBackgroundCells, fh / kBackgroundCells};
@@ -203,13 +197,12 @@ void GpuPainter::draw_hud(const Overlay& o) {
     SDL_SetTextureBlendMode(hud_, static_cast<SDL_BlendMode>(premultiplied_blend()));
     hud_text_.clear();
   }
-  std::string text = hud_text(o);
-  if (text != hud_text_) {  // redrawn when a number changes, not every frame
+  if (hud_now_ != hud_text_) {  // redrawn when a number changes, not every frame
     if (!hud_black_) hud_black_ = Canvas::create(kHudWidth, kHudHeight), hud_white_ = Canvas::create(kHudWidth, kHudHeight);
     if (!hud_black_ || !hud_white_) return;
     bake_premultiplied(*hud_black_, *hud_white_, [&](Canvas& c) { paint_hud(c, text_, o); }, pixels_);
     SDL_UpdateTexture(hud_, nullptr, pixels_.data(), kHudWidth * 4);
-    hud_text_ = std::move(text);
+    hud_text_ = hud_now_;
   }
   Layer view;  // the streaming texture seen as a layer, for pieces(); owns nothing
   view.texture = hud_, view.w = kHudWidth, view.h = kHudHeight;
@@ -277,8 +270,8 @@ void GpuPainter::note_damage(const DrawList& list, const Overlay* overlay, int w
       const float half = kTouchHalf + 1;
       damage_.add((Print{} << t.id << t.pos).h, box_polygon(t.pos - half, t.pos + half));
     }
-    const std::string text = hud_text(*overlay);
-    damage_.add(Print{}.bytes(text.data(), text.size()).h, box_polygon({0, 0}, {kHudWidth, kHudHeight}));
+    hud_now_ = hud_text(*overlay);
+    damage_.add(Print{}.bytes(hud_now_.data(), hud_now_.size()).h, box_polygon({0, 0}, {kHudWidth, kHudHeight}));
   }
   damage_.finish();
 }
@@ -295,14 +288,15 @@ void GpuPainter::draw(const DrawList& list, const Overlay* overlay, const Style&
   for (std::size_t i = 0; i < items.size(); ++i) {
     const DrawItem& it = items[i];
     const Convex reach = outer_polygon(it.shape, it.shape.radius() + blur, style_.shadow_offset);
-    if (!damage_.touches(reach) && !damage_.touches(outer_polygon(it.shape, it.shape.radius() + 1))) continue;
+    const Convex outline = outer_polygon(it.shape, it.shape.radius() + 1);
+    if (!damage_.touches(reach) && !damage_.touches(outline)) continue;
     if (const Layer* s = shadow(it)) {  // under its own body too
       parts_.assign(1, reach);
       cut(parts_, i);
       pieces(*s, it.shape.pivot() + style_.shadow_offset, it.shape.axis(), parts_);
     }
     if (const Layer* b = body(it)) {
-      parts_.assign(1, outer_polygon(it.shape, it.shape.radius() + 1));
+      parts_.assign(1, outline);
       cut(parts_, i + 1);
       pieces(*b, it.shape.pivot(), it.shape.axis(), parts_);
     }

@@ -64,7 +64,8 @@ class GpuPainter {
   LayerCache bodies_, shadows_, rivets_, touches_;
   SDL_Texture* hud_ = nullptr;
   int hud_w_ = 0, hud_h_ = 0;
-  std::string hud_text_;
+  std::string hud_text_;  // what the HUD texture shows
+  std::string hud_now_;   // what this frame's HUD says (note_damage)
   std::unique_ptr<Canvas> hud_black_, hud_white_;  // scratch for the HUD, kept
   std::vector<std::uint32_t> pixels_;
   // Per frame, capacity kept: the shapes' opaque cores, the visible pieces, geometry.

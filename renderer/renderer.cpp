@@ -257,12 +257,12 @@ Rgba Renderer::read_pixel(int x, int y) const {
 }
 
 int Renderer::width() const { return canvas_ ? canvas_->width() : 0; }
+int Renderer::height() const { return canvas_ ? canvas_->height() : 0; }
 
 std::int64_t Renderer::repainted_px() const {
   if (gpu_) return gpu_->damage().area();
   return canvas_ ? static_cast<std::int64_t>(canvas_->width()) * canvas_->height() : 0;
 }
-int Renderer::height() const { return canvas_ ? canvas_->height() : 0; }
 
 float Renderer::pixel_density() const {
   if (!window_ || !canvas_) return 1.0f;

@@ -43,12 +43,14 @@ void links(const Grab& c, const Extent&, V&& v) {
   v.particle(c.a), v.particle(c.b);
 }
 
-// The grip point now: a + t (b - a) + offset * unit normal.
-inline glm::vec2 grab_point(const Grab& c, const glm::vec2* x) {
+// The grip point now: a + t (b - a) + offset * unit normal; x(i) is
+// particle i's position (the solver's array or the World's accessor).
+template <class Position>
+glm::vec2 grab_point(const Grab& c, Position&& x) {
   const float t = c.t, u = 1 - t;
-  glm::vec2 m = u * x[c.a] + t * x[c.b];
+  glm::vec2 m = u * x(c.a) + t * x(c.b);
   if (c.offset != 0) {
-    const glm::vec2 d = x[c.b] - x[c.a];
+    const glm::vec2 d = x(c.b) - x(c.a);
     const float l2 = d.x * d.x + d.y * d.y;
     if (l2 > 1e-12f) m += (c.offset / std::sqrt(l2)) * glm::vec2{-d.y, d.x};
   }
@@ -79,7 +81,7 @@ inline void project_swing(Grab& c, const Solve& s, glm::vec2 m) {
 
 inline void project(Grab& c, const Solve& s) {
   glm::vec2* x = s.x;
-  const glm::vec2 m = grab_point(c, x);
+  const glm::vec2 m = grab_point(c, [x](std::int32_t i) { return x[i]; });
   if (c.hold == GrabHold::swing && c.b != c.a) return project_swing(c, s, m);
   const float t = c.t, u = 1 - t;
   const float wa = c.hold != GrabHold::free ? 0 : s.w[c.a], wb = c.b != c.a ? s.w[c.b] : 0;
