@@ -14,9 +14,11 @@ add_library(fandeck_renderer STATIC
   font_path.cpp
   gpu_painter.cpp
   damage.cpp
+  frame_damage.cpp
   layer.cpp
   overlay_painter.cpp
   renderer.cpp
+  renderer_cpu.cpp
   renderer_gpu.cpp
   text.cpp
   visibility.cpp

@@ -29,6 +29,7 @@ std::unique_ptr<Canvas> Canvas::create(int width, int height) {
   c->width_ = width;
   c->height_ = height;
   c->stride_ = s->pitch / 4;
+  c->clear_clip();
   return c;
 }
 
@@ -60,9 +61,9 @@ void Canvas::paint_background(const Style& style) {
     background_style_ = style;
     background_valid_ = true;
   }
-  for (int y = 0; y < height_; ++y)
-    std::memcpy(row(y), &background_[static_cast<std::size_t>(y) * width_],
-                static_cast<std::size_t>(width_) * 4);
+  for (int y = clip_.y0; y <= clip_.y1; ++y)
+    std::memcpy(row(y) + clip_.x0, &background_[static_cast<std::size_t>(y) * width_ + clip_.x0],
+                static_cast<std::size_t>(clip_.x1 - clip_.x0 + 1) * 4);
 }
 
 }  // namespace fandeck

@@ -62,6 +62,19 @@ class Canvas {
   const std::uint32_t* row(int y) const { return rows_ + static_cast<std::ptrdiff_t>(y) * stride_; }
   SDL_Surface* surface() const { return surface_; }
 
+  // Painters touch only pixels inside the clip (the whole canvas unless
+  // set): a partial repaint paints the frame once per damaged rectangle and
+  // gets, inside it, the bytes of a whole repaint.
+  void set_clip(PixelBox b) {
+    clip_ = {std::max(b.x0, 0), std::max(b.y0, 0), std::min(b.x1, width_ - 1), std::min(b.y1, height_ - 1)};
+  }
+  void clear_clip() { clip_ = {0, 0, width_ - 1, height_ - 1}; }
+  const PixelBox& clip() const { return clip_; }
+  PixelBox clipped(PixelBox b) const {
+    return {std::max(b.x0, clip_.x0), std::max(b.y0, clip_.y0), std::min(b.x1, clip_.x1), std::min(b.y1, clip_.y1)};
+  }
+  Span clipped(Span s) const { return {std::max(s.x0, clip_.x0), std::min(s.x1, clip_.x1)}; }
+
   // Blend colour c over pixel (x, y) with coverage a in [0, 1]; (x, y) in range.
   void blend(int x, int y, Colour c, float a) {
     std::uint32_t& p = row(y)[x];
@@ -77,11 +90,11 @@ class Canvas {
   }
 
   void clear(std::uint32_t argb) {
-    for (int y = 0; y < height_; ++y) std::fill(row(y), row(y) + width_, argb);
+    for (int y = clip_.y0; y <= clip_.y1; ++y) std::fill(row(y) + clip_.x0, row(y) + clip_.x1 + 1, argb);
   }
 
   // Vertical gradient with a vignette, dithered so dark ramps do not band.
-  // Computed once per size and style, then copied each frame.
+  // Computed once per size and style, then copied each frame (in the clip).
   void paint_background(const Style& style);
 
  private:
@@ -89,6 +102,7 @@ class Canvas {
   SDL_Surface* surface_ = nullptr;
   std::uint32_t* rows_ = nullptr;
   int width_ = 0, height_ = 0, stride_ = 0;
+  PixelBox clip_;
   std::vector<std::uint32_t> background_;
   Style background_style_{};
   bool background_valid_ = false;
@@ -106,8 +120,7 @@ BackgroundColour background_at(const Style& style, int w, int h, float x, float 
 // negative inside) is below zero, antialiased over one pixel.
 template <class Sdf>
 void fill_sdf(Canvas& canvas, PixelBox box, Sdf sdf, Colour c, float alpha) {
-  box.x0 = std::max(box.x0, 0), box.y0 = std::max(box.y0, 0);
-  box.x1 = std::min(box.x1, canvas.width() - 1), box.y1 = std::min(box.y1, canvas.height() - 1);
+  box = canvas.clipped(box);
   for (int y = box.y0; y <= box.y1; ++y)
     for (int x = box.x0; x <= box.x1; ++x) {
       const float d = sdf(x + 0.5f, y + 0.5f);

@@ -35,10 +35,10 @@ void paint_shadow(Canvas& canvas, const BladeShape& shape, const Style& style) {
   if (style.shadow_alpha <= 0) return;
   const BladeShape s = shape.moved(style.shadow_offset);
   const float blur = std::max(style.shadow_blur_px, 0.5f);
-  const PixelBox box = s.bounds(blur, canvas.width(), canvas.height());
+  const PixelBox box = canvas.clipped(s.bounds(blur, canvas.width(), canvas.height()));
   for (int y = box.y0; y <= box.y1; ++y) {
-    const Span sp = s.span(y, blur, canvas.width());
-    const Span hidden = shape.core(y, 0.5f, canvas.width());
+    const Span sp = canvas.clipped(s.span(y, blur, canvas.width()));
+    const Span hidden = canvas.clipped(shape.core(y, 0.5f, canvas.width()));
     const Span solid = s.core(y, blur, canvas.width());  // full shadow strength, no distance needed
     for (int x = sp.x0; x <= sp.x1; ++x) {
       if (x == hidden.x0 && hidden.x1 >= hidden.x0) {
@@ -65,10 +65,10 @@ void paint_body(Canvas& canvas, const BladeShape& s, Colour fill, const Style& s
   // Pixels this deep are plain fill: written in one go, no distance needed.
   const float solid = rim ? rim->inset + 1.5f : band + 0.5f;
   const std::uint32_t packed = pack_rgb(fill);
-  const PixelBox box = s.bounds(1, canvas.width(), canvas.height());
+  const PixelBox box = canvas.clipped(s.bounds(1, canvas.width(), canvas.height()));
   for (int y = box.y0; y <= box.y1; ++y) {
-    const Span sp = s.span(y, 1, canvas.width());
-    const Span core = s.core(y, solid, canvas.width());
+    const Span sp = canvas.clipped(s.span(y, 1, canvas.width()));
+    const Span core = canvas.clipped(s.core(y, solid, canvas.width()));
     for (int x = sp.x0; x <= sp.x1; ++x) {
       if (x == core.x0 && core.x1 >= core.x0) {
         std::fill(canvas.row(y) + core.x0, canvas.row(y) + core.x1 + 1, packed);
@@ -167,7 +167,13 @@ Colour cover_fill(const Style& style, Colour rgb) {
 void paint_fan(Canvas& canvas, TextCache& text, const Style& style, const DrawList& list) {
   canvas.paint_background(style);
   const Rim rim{style.cover_rim_inset_px, style.cover_rim, style.cover_rim_alpha};
+  const float blur = std::max(style.shadow_blur_px, 0.5f);
+  const int w = canvas.width(), h = canvas.height();
   for (const DrawItem& it : list.items()) {
+    // Outside the clip (a partial repaint's rectangle): nothing to paint.
+    if (canvas.clipped(it.shape.bounds(1, w, h)).empty() &&
+        canvas.clipped(it.shape.moved(style.shadow_offset).bounds(blur, w, h)).empty())
+      continue;
     const Colour fill = item_fill(style, it);
     paint_shadow(canvas, it.shape, style);
     paint_body(canvas, it.shape, fill, style, it.cover ? &rim : nullptr);

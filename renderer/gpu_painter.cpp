@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "renderer/fan_painter.h"
+#include "renderer/frame_damage.h"
 #include "renderer/overlay_painter.h"
 
 namespace fandeck {
@@ -14,7 +15,6 @@ namespace {
 
 constexpr float kPad = 2;           // texels around a shape: its antialiased edge and a clear border
 constexpr float kQuant = 4;         // sizes are cached to a quarter pixel
-constexpr int kTouchHalf = 64;           // a touch layer's half side: the ring and its id
 constexpr int kBackgroundCells = 16;  // per side: the vignette's grid
 // Shapes above an item that are cut out of it: in a fan the next few cover
 // what is covered (and the cover, checked always); further ones rarely add.
@@ -35,14 +35,6 @@ BladeShape local_shape(int wq, int lq, float ratio, glm::vec2 origin, bool flipp
   b.angle_deg = flipped ? 180 : 0;
   b.width_px = wq / kQuant;
   return *BladeShape::from(b, ratio);
-}
-
-Convex box_polygon(glm::vec2 lo, glm::vec2 hi) {
-  Convex c;
-  c.n = 4;
-  c.v = {lo, glm::vec2{hi.x, lo.y}, hi, glm::vec2{lo.x, hi.y}};
-  c.finish();
-  return c;
 }
 
 // Where layer_quad puts `l`'s texture.
@@ -245,40 +237,9 @@ void GpuPainter::cut(std::vector<Convex>& parts, std::size_t from) {
   if (n > 0 && from + kLookAhead < n) subtract(parts, inner_[n - 1], scratch_);
 }
 
-// Every drawn thing of the frame, in draw order, with its print and extent:
-// what Damage compares with the frame before.
-void GpuPainter::note_damage(const DrawList& list, const Overlay* overlay, int w, int h) {
-  damage_.begin(w, h, style_epoch_);
-  const float blur = std::max(style_.shadow_blur_px, 0.5f);
-  for (const DrawItem& it : list.items()) {
-    const BladeShape& s = it.shape;
-    Print p;
-    p << it.blade->id << s.pivot() << s.axis() << s.length() << s.tip_width() << s.radius() << it.cover
-      << pack_rgb(item_fill(style_, it));
-    p.bytes(it.blade->label.data(), it.blade->label.size());
-    if (style_.shadow_alpha > 0) damage_.add(p.h, outer_polygon(s, s.radius() + blur + 1, style_.shadow_offset));
-    damage_.add(p.h, outer_polygon(s, s.radius() + 2));
-  }
-  for (const Rivet& k : list.rivets()) {
-    const float half = std::ceil(k.radius + 6) + 1;
-    damage_.add((Print{} << k.at << k.radius).h, box_polygon(k.at - half, k.at + half));
-  }
-  if (overlay) {
-    std::size_t n = 0;
-    for (const OverlayTouch& t : overlay->touches) {
-      if (++n > kMaxTouches || !std::isfinite(t.pos.x) || !std::isfinite(t.pos.y)) break;
-      const float half = kTouchHalf + 1;
-      damage_.add((Print{} << t.id << t.pos).h, box_polygon(t.pos - half, t.pos + half));
-    }
-    hud_now_ = hud_text(*overlay);
-    damage_.add(Print{}.bytes(hud_now_.data(), hud_now_.size()).h, box_polygon({0, 0}, {kHudWidth, kHudHeight}));
-  }
-  damage_.finish();
-}
-
 void GpuPainter::draw(const DrawList& list, const Overlay* overlay, const Style& style, int w, int h) {
   adopt_style(style);
-  note_damage(list, overlay, w, h);
+  describe_frame(damage_, list, overlay, style_, style_epoch_, w, h, &hud_now_);
   if (damage_.none()) return;  // the target already holds this frame
   const auto& items = list.items();
   inner_.clear();

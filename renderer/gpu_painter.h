@@ -45,7 +45,6 @@ class GpuPainter {
 
  private:
   void adopt_style(const Style& style);
-  void note_damage(const DrawList& list, const Overlay* overlay, int w, int h);
   void draw_background(int w, int h);
   const Layer* body(const DrawItem& it);
   const Layer* shadow(const DrawItem& it);
@@ -65,7 +64,7 @@ class GpuPainter {
   SDL_Texture* hud_ = nullptr;
   int hud_w_ = 0, hud_h_ = 0;
   std::string hud_text_;  // what the HUD texture shows
-  std::string hud_now_;   // what this frame's HUD says (note_damage)
+  std::string hud_now_;   // what this frame's HUD says (describe_frame)
   std::unique_ptr<Canvas> hud_black_, hud_white_;  // scratch for the HUD, kept
   std::vector<std::uint32_t> pixels_;
   // Per frame, capacity kept: the shapes' opaque cores, the visible pieces, geometry.

@@ -19,6 +19,7 @@ void paint_touch(Canvas& canvas, TextCache& text, const Style& style, const Over
 void paint_hud(Canvas& canvas, TextCache& text, const Overlay& o);
 // The HUD's text, one string: it is redrawn only when this changes.
 std::string hud_text(const Overlay& o);
+inline constexpr int kTouchHalf = 64;  // paint_touch draws within this of the touch: the ring and its id
 inline constexpr int kHudWidth = 640, kHudHeight = 100;  // the HUD lies within these, at the top left
 inline constexpr std::size_t kMaxTouches = 64;  // more is bad input; drawing them all would only hide the fan
 

@@ -167,6 +167,7 @@ bool Renderer::make_texture() {
   if (options_.backend != Backend::cpu) return true;  // the GPU path draws straight to the window
   texture_ = SDL_CreateTexture(sdl_renderer_, SDL_PIXELFORMAT_ARGB8888, SDL_TEXTUREACCESS_STREAMING,
                                canvas_->width(), canvas_->height());
+  send_all_ = true;
   return texture_ != nullptr;
 }
 
@@ -178,6 +179,7 @@ bool Renderer::update_output_size() {
   auto next = Canvas::create(w, h);
   if (!next) return false;  // keep drawing at the old size rather than not at all
   canvas_ = std::move(next);
+  cpu_damage_.invalidate();  // a new canvas holds no frame
   make_texture();
   if (gpu_) make_target();
   return true;
@@ -189,6 +191,7 @@ bool Renderer::resize(int width, int height) {
     auto next = Canvas::create(width, height);
     if (!next) return false;
     canvas_ = std::move(next);
+    cpu_damage_.invalidate();
     options_.width = width, options_.height = height;
     return !gpu_ || make_target();
   }
@@ -211,8 +214,7 @@ void Renderer::draw(const FanSnapshot& fan, const Overlay* overlay) {
     stale_ = true;
     return;
   }
-  paint_fan(*canvas_, *text_, options_.style, *list_);
-  if (overlay) paint_overlay(*canvas_, *text_, options_.style, *overlay);
+  draw_cpu(overlay);
 }
 
 bool Renderer::present() {
@@ -222,9 +224,7 @@ bool Renderer::present() {
   }
   if (!canvas_) return false;
   if (!gpu_) {
-    if (!texture_) return false;
-    const SDL_Surface* s = canvas_->surface();
-    if (SDL_UpdateTexture(texture_, nullptr, s->pixels, s->pitch) != 0) return false;
+    if (!upload_cpu()) return false;
     SDL_RenderCopy(sdl_renderer_, texture_, nullptr, nullptr);
   } else if (target_) {
     SDL_SetRenderTarget(sdl_renderer_, nullptr);
@@ -260,8 +260,7 @@ int Renderer::width() const { return canvas_ ? canvas_->width() : 0; }
 int Renderer::height() const { return canvas_ ? canvas_->height() : 0; }
 
 std::int64_t Renderer::repainted_px() const {
-  if (gpu_) return gpu_->damage().area();
-  return canvas_ ? static_cast<std::int64_t>(canvas_->width()) * canvas_->height() : 0;
+  return gpu_ ? gpu_->damage().area() : cpu_damage_.area();
 }
 
 float Renderer::pixel_density() const {

@@ -36,6 +36,7 @@
 #include <glm/vec2.hpp>
 
 #include "physics/fan_snapshot.h"
+#include "renderer/damage.h"
 #include "renderer/overlay.h"
 #include "renderer/style.h"
 
@@ -95,8 +96,9 @@ class Renderer {
   Renderer(const Renderer&) = delete;
   Renderer& operator=(const Renderer&) = delete;
 
-  // Paint the whole frame into the canvas. Window targets first adopt the
-  // drawable's current size.
+  // Paint the frame: what differs from the frame before (renderer/damage.h),
+  // all of it after a new size or style or invalidate(). Window targets
+  // first adopt the drawable's current size.
   void draw(const FanSnapshot& fan, const Overlay* overlay = nullptr);
   // Show the last drawn frame (window targets; waits for vsync when enabled).
   // Offscreen: nothing to do, returns true.
@@ -105,10 +107,10 @@ class Renderer {
   // work); nothing to do on the CPU path.
   void finish();
   std::uint64_t frames_presented() const { return presented_; }
-  // The GPU's kept frame was lost (SDL_RENDER_TARGETS_RESET): the next draw
-  // paints everything. Nothing to do on the CPU path.
+  // The kept frame was lost (SDL_RENDER_TARGETS_RESET): the next draw paints
+  // everything (GPU), the next present uploads the whole canvas (CPU).
   void invalidate();
-  // Pixels the last draw() painted again (GPU: its damage; CPU: all).
+  // Pixels the last draw() painted again: its damage, on either path.
   std::int64_t repainted_px() const;
 
   bool save_png(const std::string& path, std::string* error = nullptr) const;
@@ -140,6 +142,8 @@ class Renderer {
   bool open_gpu(std::string* error);
   bool make_target();
   void read_back() const;
+  void draw_cpu(const Overlay* overlay);
+  bool upload_cpu();
 
   RendererOptions options_;
   mutable std::unique_ptr<Canvas> canvas_;  // GPU: the read-back copy, filled on demand
@@ -153,6 +157,13 @@ class Renderer {
   SDL_Texture* target_ = nullptr;  // GPU offscreen: what is drawn into
   mutable bool stale_ = false;     // GPU: canvas_ lags the last frame
   void (*gl_finish_)() = nullptr;
+  // CPU: the canvas keeps the last frame; a draw paints again only its damage,
+  // and a window uploads only what was painted since the last present.
+  Damage cpu_damage_;
+  Style cpu_style_{};
+  std::uint64_t cpu_scene_ = 0;          // bumped when the style changes
+  std::vector<Damage::Rect> unsent_;
+  bool send_all_ = true;                 // the texture holds nothing yet (new, or its device was reset)
   std::uint64_t presented_ = 0;
   std::string device_ = "cpu", fallback_;
 };

@@ -77,11 +77,12 @@ void draw_text(Canvas& canvas, const TextMask& m, glm::vec2 origin, glm::vec2 di
     x0 = std::min(x0, k.x), x1 = std::max(x1, k.x);
     y0 = std::min(y0, k.y), y1 = std::max(y1, k.y);
   }
-  if (!(x1 >= -1 && y1 >= -1 && x0 <= canvas.width() + 1 && y0 <= canvas.height() + 1)) return;  // off canvas or NaN
-  const int iy0 = static_cast<int>(std::max(0.0f, std::floor(y0) - 1));
-  const int iy1 = static_cast<int>(std::min(canvas.height() - 1.0f, std::ceil(y1) + 1));
-  const float bx0 = std::max(0.0f, std::floor(x0) - 1);
-  const float bx1 = std::min(canvas.width() - 1.0f, std::ceil(x1) + 1);
+  const PixelBox& in = canvas.clip();
+  if (!(x1 >= in.x0 - 1 && y1 >= in.y0 - 1 && x0 <= in.x1 + 2 && y0 <= in.y1 + 2)) return;  // outside or NaN
+  const int iy0 = static_cast<int>(std::max(static_cast<float>(in.y0), std::floor(y0) - 1));
+  const int iy1 = static_cast<int>(std::min(static_cast<float>(in.y1), std::ceil(y1) + 1));
+  const float bx0 = std::max(static_cast<float>(in.x0), std::floor(x0) - 1);
+  const float bx1 = std::min(static_cast<float>(in.x1), std::ceil(x1) + 1);
   for (int y = iy0; y <= iy1; ++y) {
     // Only the pixels of this row that can touch the rotated rectangle.
     float lo = bx0, hi = bx1;

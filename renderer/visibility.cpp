@@ -35,6 +35,14 @@ struct Frame {
 
 }  // namespace
 
+Convex box_polygon(glm::vec2 lo, glm::vec2 hi) {
+  Convex c;
+  c.n = 4;
+  c.v = {lo, glm::vec2{hi.x, lo.y}, hi, glm::vec2{lo.x, hi.y}};
+  c.finish();
+  return c;
+}
+
 void Convex::finish() {
   if (n == 0) return;
   lo = hi = v[0];

@@ -31,6 +31,9 @@ Convex outer_polygon(const BladeShape& s, float reach, glm::vec2 by = {0, 0});
 // shape is thinner than that.
 Convex inner_polygon(const BladeShape& s, float depth);
 
+// The axis-aligned box lo..hi.
+Convex box_polygon(glm::vec2 lo, glm::vec2 hi);
+
 // The part of `p` inside the axis-aligned box lo..hi.
 Convex clip_box(const Convex& p, glm::vec2 lo, glm::vec2 hi);
 

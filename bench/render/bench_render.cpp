@@ -1,4 +1,4 @@
-// bench-render [--frames N] [--renderer cpu|gpu|auto] [--sample PNG]: the cost
+// bench-render [--frames N] [--renderer cpu|gpu|auto] [--size WxH] [--sample PNG]: the cost
 // of one frame of a 12-blade fan whose blades each carry 8 sub-blades (one
 // bloomed, the others' children beneath them: "fan") and of the worst case,
 // all 96 sub-blades bloomed ("bloomed"), at 1920x1080 and 3840x2160, on the
@@ -8,13 +8,15 @@
 // every frame ends with glFinish. Headless: SDL_VIDEODRIVER defaults to
 // offscreen (Mesa's llvmpipe where there is no GPU). Prints one JSON object:
 //   {"results":[{"renderer","size","scene","ms_mean","ms_p50","ms_p99",
-//                "cpu_submit_ms_mean","overlay_ms_mean",
+//                "cpu_submit_ms_mean","cpu_ms_mean" (process CPU time: llvmpipe's too),
+//                "overlay_ms_mean",
 //                "repaint_pct"        share of the screen repainted per frame,
 //                "full_ms_mean"       each frame repainted whole (Renderer::invalidate),
 //                "still_ms_mean"      the same frame drawn again (nothing changed)}...],
 //    "frames", "font", "gpu_device"}
 // --sample also writes a picture of a plausible open fan at 1280x800.
 #include <stdlib.h>
+#include <time.h>
 
 #include <algorithm>
 #include <chrono>
@@ -35,7 +37,14 @@ namespace {
 struct Stats {
   double mean_ms, p50_ms, p99_ms;
   double submit_ms;  // of which our own CPU work: draw() before the GPU finishes
+  double cpu_ms;     // the process's CPU time (llvmpipe's threads too): steadier than wall time on a busy box
 };
+
+double process_cpu_ms() {
+  timespec t{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) * 1e3 + static_cast<double>(t.tv_nsec) / 1e6;
+}
 
 enum class Motion { turning, full, still };
 
@@ -48,6 +57,7 @@ Stats measure(Renderer& r, const FanSnapshot& fan, const Overlay* overlay, int f
   double submit = 0, repainted = 0;
   r.draw(pose[1], overlay);
   r.finish();
+  const double cpu0 = process_cpu_ms();
   for (int i = 0; i < frames; ++i) {
     const auto t0 = std::chrono::steady_clock::now();
     if (motion == Motion::full) r.invalidate();
@@ -58,12 +68,13 @@ Stats measure(Renderer& r, const FanSnapshot& fan, const Overlay* overlay, int f
     const auto t1 = std::chrono::steady_clock::now();
     ms.push_back(std::chrono::duration<double, std::milli>(t1 - t0).count());
   }
+  const double cpu = (process_cpu_ms() - cpu0) / frames;
   if (repaint_pct) *repaint_pct = 100.0 * repainted / frames / (static_cast<double>(r.width()) * r.height());
   std::sort(ms.begin(), ms.end());
   double sum = 0;
   for (double v : ms) sum += v;
   auto at = [&](double q) { return ms[std::min(ms.size() - 1, static_cast<std::size_t>(q * ms.size()))]; };
-  return {sum / ms.size(), at(0.5), at(0.99), submit / ms.size()};
+  return {sum / ms.size(), at(0.5), at(0.99), submit / ms.size(), cpu};
 }
 
 // One renderer, one size: both scenes. False when the renderer cannot start.
@@ -94,7 +105,7 @@ bool bench_size(Backend backend, int w, int h, int frames, nlohmann::json& resul
     const Stats full = measure(*r, f, nullptr, std::max(1, frames / 4), Motion::full);
     const Stats still = measure(*r, f, nullptr, std::max(1, frames / 4), Motion::still);
     results.push_back({{"renderer", backend_name(r->backend())}, {"size", size}, {"scene", scene},
-                       {"ms_mean", s.mean_ms}, {"ms_p50", s.p50_ms}, {"ms_p99", s.p99_ms}, {"cpu_submit_ms_mean", s.submit_ms},
+                       {"ms_mean", s.mean_ms}, {"ms_p50", s.p50_ms}, {"ms_p99", s.p99_ms}, {"cpu_submit_ms_mean", s.submit_ms}, {"cpu_ms_mean", s.cpu_ms},
                        {"overlay_ms_mean", o.mean_ms}, {"repaint_pct", repaint}, {"full_ms_mean", full.mean_ms},
                        {"still_ms_mean", still.mean_ms}});
   }
@@ -105,13 +116,14 @@ bool bench_size(Backend backend, int w, int h, int frames, nlohmann::json& resul
 
 int main(int argc, char** argv) {
   int frames = 60;
-  std::string sample, only;
+  std::string sample, only, size_only;
   for (int i = 1; i < argc; ++i) {
     if (!std::strcmp(argv[i], "--frames") && i + 1 < argc) frames = std::max(1, std::atoi(argv[++i]));
     else if (!std::strcmp(argv[i], "--sample") && i + 1 < argc) sample = argv[++i];
     else if (!std::strcmp(argv[i], "--renderer") && i + 1 < argc) only = argv[++i];
+    else if (!std::strcmp(argv[i], "--size") && i + 1 < argc) size_only = argv[++i];
     else {
-      std::fprintf(stderr, "usage: bench-render [--frames N] [--renderer cpu|gpu|auto] [--sample PNG]\n");
+      std::fprintf(stderr, "usage: bench-render [--frames N] [--renderer cpu|gpu|auto] [--size WxH] [--sample PNG]\n");
       return 2;
     }
   }
@@ -126,7 +138,8 @@ int main(int argc, char** argv) {
   for (Backend b : {Backend::cpu, Backend::gpu}) {
     if (which != Backend::automatic && which != b) continue;
     for (auto [w, h] : sizes)
-      if (!bench_size(b, w, h, frames, results, out)) break;
+      if (!size_only.empty() && size_only != std::to_string(w) + "x" + std::to_string(h)) continue;
+      else if (!bench_size(b, w, h, frames, results, out)) break;
   }
   out["results"] = results;
 

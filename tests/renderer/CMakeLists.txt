@@ -15,3 +15,8 @@ find_package(nlohmann_json 3 REQUIRED)
 fandeck_add_test(test-present
   SOURCES test_idle_frames.cpp
   LIBS nlohmann_json::nlohmann_json fandeck_daemon)
+
+# The CPU path's partial repaint against a whole repaint, on the tour.
+fandeck_add_test(test-repaint
+  SOURCES test_cpu_repaint.cpp
+  LIBS fandeck_daemon)
