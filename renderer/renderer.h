@@ -108,7 +108,7 @@ class Renderer {
   void finish();
   std::uint64_t frames_presented() const { return presented_; }
   // The kept frame was lost (SDL_RENDER_TARGETS_RESET): the next draw paints
-  // everything (GPU), the next present uploads the whole canvas (CPU).
+  // everything, and on the CPU path the next present uploads all of it.
   void invalidate();
   // Pixels the last draw() painted again: its damage, on either path.
   std::int64_t repainted_px() const;

@@ -52,6 +52,7 @@ bool Renderer::make_target() {
 
 void Renderer::invalidate() {
   if (gpu_) gpu_->invalidate();
+  cpu_damage_.invalidate();
   send_all_ = true;
 }
 

@@ -62,8 +62,7 @@ TEST_CASE("The CPU path repainting only what changed draws every frame of the to
     ov.fps = 60, ov.latency_ms = static_cast<float>(i % 5);
     const Overlay* with = i % 3 == 0 ? &ov : nullptr;  // the overlay comes and goes too
     partial->draw(table.snapshot(), with);
-    whole->invalidate();
-    whole->resize(1280, 800);  // a fresh canvas: repainted whole
+    whole->invalidate();  // repainted whole
     whole->draw(table.snapshot(), with);
     REQUIRE(whole->repainted_px() == 1280 * 800);
     repainted += partial->repainted_px(), drawn += 1280 * 800;
