@@ -19,6 +19,10 @@ constexpr int kBackgroundCells = 16;  // per side: the vignette's grid
 // Shapes above an item that are cut out of it: in a fan the next few cover
 // what is covered (and the cover, checked always); further ones rarely add.
 constexpr std::size_t kLookAhead = 8;
+// How far inside its edge a drawn shape is opaque, and so may hide what lies
+// below: the layer's antialiased edge reaches half a pixel in, its bilinear
+// sampling half a texel more, its quarter-pixel size an eighth more.
+constexpr float kCoreDepth = 1.5f;
 
 int quantise(float v) { return static_cast<int>(std::lround(std::clamp(v, 0.0f, 16000.0f) * kQuant)); }
 
@@ -243,7 +247,7 @@ void GpuPainter::draw(const DrawList& list, const Overlay* overlay, const Style&
   if (damage_.none()) return;  // the target already holds this frame
   const auto& items = list.items();
   inner_.clear();
-  for (const DrawItem& it : items) inner_.push_back(inner_polygon(it.shape, 1.0f));
+  for (const DrawItem& it : items) inner_.push_back(inner_polygon(it.shape, kCoreDepth));
   draw_background(w, h);
   const float blur = std::max(style_.shadow_blur_px, 0.5f);
   for (std::size_t i = 0; i < items.size(); ++i) {

@@ -126,11 +126,14 @@ TEST_CASE("The GPU path draws the CPU's picture of a fully bloomed fan at 4K, ed
 // The partial repaint (renderer/damage.h) against repainting each frame
 // whole, over the tour's frames with the overlay on and off: the same pixels
 // within one level (the background's vertex colours interpolate over pieces
-// cut differently: a tenth of a level before rounding), except for pinholes:
-// single pixels that no piece covers where the visibility cuts of several
-// shapes meet (a whole repaint has them too, in other places, and shows the
-// frame before through them). Measured: at most 5.5e-5 of the pixels off
-// by more than one level on this tour (2.1e-4 on the tour before); allowed: 5e-4.
+// cut differently: a tenth of a level before rounding). Measured: at most
+// 3.9e-6 of the pixels (4 in a frame) off by more than one level; allowed:
+// 2e-5. With the opaque cores cut a pixel inside the edge instead of 1.5,
+// 5.6e-5 were: the layer's bilinear sampling leaves a blade translucent up
+// to ~1.1 px inside its edge, and the cut-away pixels below showed the frame
+// before through it. What remains is now and then one pinhole pixel, where
+// a piece's seams meet in a T-junction and the rasteriser covers neither
+// side (frame 23 of the tour has one, 67 levels off).
 TEST_CASE("Repainting only what changed gives the picture of repainting every frame whole", "[gpu]") {
   auto partial = test::gpu_offscreen(1280, 800);
   if (!partial) return;
@@ -151,7 +154,7 @@ TEST_CASE("Repainting only what changed gives the picture of repainting every fr
     repainted += partial->repainted_px(), drawn += 1280 * 800;
     const Difference d = compare(partial->surface(), whole->surface());
     INFO("frame " << i << ": worst " << d.worst << " at " << d.worst_x << "," << d.worst_y << ", mean " << d.mean_abs);
-    REQUIRE(d.over_1 <= 5e-4);
+    REQUIRE(d.over_1 <= 2e-5);
     REQUIRE(d.mean_abs <= 0.2);
   }
   CHECK(repainted < drawn);  // it did repaint less than everything
