@@ -44,6 +44,7 @@ void World::configure(const WorldConfig& c) {
   if (!finite(config_.slop) || config_.slop < 0) config_.slop = 0;
   config_.max_catch_up_steps = std::max<std::int64_t>(config_.max_catch_up_steps, 1);
   if (!finite(config_.sleep_speed) || config_.sleep_speed < 0) config_.sleep_speed = 0;
+  if (!finite(config_.scalar_rest) || config_.scalar_rest < 0) config_.scalar_rest = 0;
   if (!finite(config_.sleep_time) || config_.sleep_time < 0) config_.sleep_time = 0;
   calm_needed_ = static_cast<std::uint16_t>(std::clamp(std::ceil(config_.sleep_time / substep()), 1.0, 65000.0));
   decay_ = std::exp(-config_.damping_per_s * static_cast<float>(substep()));
@@ -327,7 +328,7 @@ bool World::at_rest() const {
     if (w_[i] > 0 && !asleep_[i] && d.x * d.x + d.y * d.y > eps2) return false;
   }
   for (std::size_t i = 0; i < s_.size(); ++i)
-    if (sw_[i] > 0 && std::fabs(s_[i] - sp_[i]) > 1e-6f) return false;
+    if (sw_[i] > 0 && std::fabs(s_[i] - sp_[i]) > config_.scalar_rest) return false;
   return true;
 }
 

@@ -17,14 +17,15 @@
 // the same calls give bit-identical positions (fixed order, no unordered
 // containers, floating-point contraction disabled for this library).
 //
-// Sleeping: a particle (or scalar) that has moved less than sleep_speed for
-// sleep_time is frozen exactly (x_prev = x) and becomes immovable to the
-// constraints around it, so its awake neighbours settle against it instead
-// of creeping; constraints whose particles all sleep are skipped. It wakes
-// when a constraint it shares with a moving particle acts, or on any write
-// (teleport, velocity, mass, an edited, enabled or added constraint, a
-// condition that changes). A sleeping world stepped is bit-identical to one
-// that was not stepped: timed magic counts substeps from its own start.
+// Sleeping: a particle (or scalar) that has moved less than sleep_speed (a
+// scalar: scalar_rest per substep) for sleep_time is frozen exactly
+// (x_prev = x) and becomes immovable to the constraints around it, so its
+// awake neighbours settle against it instead of creeping; constraints whose
+// particles all sleep are skipped. It wakes when a constraint it shares with
+// a moving particle acts, or on any write (teleport, velocity, mass, an
+// edited, enabled or added constraint, a condition that changes). A
+// sleeping world stepped is bit-identical to one that was not stepped: timed
+// magic counts substeps from its own start.
 //
 // Each constraint kind is a header under physics/kernel/ (record, check,
 // links, projection), listed in physics/kinds.h. Magic is just more
@@ -64,7 +65,8 @@ struct WorldConfig {
                                // iterations, so pushes travel both ways
   std::int64_t max_catch_up_steps = 120 * 60;  // advance_to skips beyond this
   bool sleep = true;           // resting particles sleep (see above)
-  float sleep_speed = 0.5f;    // px/s (scalars: 1e-6 per substep)
+  float sleep_speed = 0.5f;    // px/s: a particle slower than this is at rest
+  float scalar_rest = 1e-6f;   // a scalar changing less than this per substep is at rest
   float sleep_time = 0.25f;    // s
   friend bool operator==(const WorldConfig&, const WorldConfig&) = default;
 };
@@ -160,7 +162,7 @@ class World {
   double dt() const { return 1.0 / config_.step_hz; }
 
   // --- measures ---
-  bool at_rest() const;  // no awake particle faster than sleep_speed, no scalar moving
+  bool at_rest() const;  // no awake particle faster than sleep_speed, no scalar past scalar_rest
   bool asleep() const { return awake_free_ == 0; }  // everything sleeps: a step costs nothing
   double kinetic_energy() const;   // sum 1/2 m v^2 of free particles (mass * px^2/s^2)
   std::uint64_t hash() const;      // FNV-1a over every position bit

@@ -173,7 +173,7 @@ void World::integrate(float h) {
     const float d = (s - sp_[i]) * decay;
     s_[i] = s + d;
     sp_[i] = s;
-    moving_[n + i] = std::fabs(d) > 1e-6f;
+    moving_[n + i] = std::fabs(d) > config_.scalar_rest;
   }
 }
 
@@ -210,7 +210,7 @@ void World::sanitize(float h) {
     if (std::fabs(d) > vmax) sp_[i] = s_[i] - (d > 0 ? vmax : -vmax);
     if (sw_[i] == 0) continue;
     std::uint16_t& calm = calm_[n + i];
-    if (std::fabs(d) > 1e-6f) calm = 0;
+    if (std::fabs(d) > config_.scalar_rest) calm = 0;
     else if (calm < calm_needed_) ++calm;
     if (calm == calm_needed_ && can_sleep) fall_asleep(static_cast<int>(n + i));
   }

@@ -3,6 +3,7 @@
 #include <catch2/catch.hpp>
 
 #include <functional>
+#include <memory>
 #include <vector>
 
 #include <glm/geometric.hpp>
@@ -188,4 +189,27 @@ TEST_CASE("the fan falls asleep after a cover drag let go mid-way, either way, a
     INFO("then fastest " << fastest(tb.fan) << " px/s");
     CHECK(tb.fan.at_rest());
   }
+}
+
+// WorldConfig::scalar_rest is the one threshold under which a scalar counts
+// as at rest: an open state creeping at ~1e-3 per substep is moving by the
+// default (1e-6) and resting, so asleep, by a coarser one.
+TEST_CASE("a slowly creeping scalar sleeps only once its creep is under WorldConfig::scalar_rest",
+          "[sleep][world]") {
+  auto creeping = [](float scalar_rest) {
+    WorldConfig c;
+    c.scalar_rest = scalar_rest;
+    auto w = std::make_unique<World>(c);
+    const int s = w->add_scalar(0, 1);
+    w->add(ScalarGoal{.s = s, .goal = 1}, Stiffness::spring(0.05f));  // ~1e-3 per substep at most
+    return w;
+  };
+  auto fine = creeping(1e-6f), coarse = creeping(1e-2f);
+  fine->advance_us(1'000'000);
+  coarse->advance_us(1'000'000);
+  CHECK_FALSE(fine->asleep());
+  CHECK_FALSE(fine->at_rest());
+  CHECK(fine->scalar(0) > 0.01f);  // it does move
+  CHECK(coarse->asleep());
+  CHECK(coarse->at_rest());
 }
