@@ -4,7 +4,8 @@
 //
 // bench-fan --quick leaves out the long ones (10^5 random drags, step cost)
 // and exits 1 if a figure of the feel is missing or not finite (CTest runs
-// it so: the scenarios keep working as the fan changes).
+// it so: the scenarios keep working as the fan changes). bench-fan --cost
+// gives only the step cost (a few seconds: for comparing builds in turn).
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -46,11 +47,17 @@ int check(const Json& out) {
 
 int main(int argc, char** argv) {
   const bool quick = argc > 1 && std::strcmp(argv[1], "--quick") == 0;
+  const bool cost = argc > 1 && std::strcmp(argv[1], "--cost") == 0;
   Json out;
   const FanParams params;
   out["fan"] = {{"categories", 12}, {"sub_blades_per_category", 8}, {"step_hz", params.world.step_hz},
                 {"substeps", params.world.substeps}, {"iterations", params.world.iterations},
                 {"screen_px", {kScreenW, kScreenH}}};
+  if (cost) {
+    measure_step_cost(out);
+    std::printf("%s\n", out.dump(1).c_str());
+    return 0;
+  }
   measure_drag_and_settle(out);
   measure_settle(out);
   measure_grouping(out);
