@@ -251,6 +251,7 @@ class World {
   std::array<Schedule, 2> sched_;
   bool active_dirty_ = true, sleep_changed_ = true;
   std::vector<std::int32_t> rec_awake_, rec_asleep_;  // per record (kind_base_ + index)
+  std::vector<std::uint8_t> rec_dormant_;             // awake 0, asleep > 0: not solved
   std::array<std::int32_t, Kinds::size + 1> kind_base_{};
   // build_listed's scratch: per node the highest level that read / wrote it
   // in the schedule being listed (valid where lv_gen_ is its generation).

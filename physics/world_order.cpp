@@ -174,8 +174,7 @@ void World::build_active() {
 void World::filter_dormant(Schedule& sc) {
   sc.active.resize(sc.listed.size());
   sc.active_batches.clear();
-  const std::int32_t* const awake = rec_awake_.data();
-  const std::int32_t* const asleep = rec_asleep_.data();
+  const std::uint8_t* const dormant = rec_dormant_.data();
   const std::int32_t* const in = sc.listed.data();
   std::int32_t* const out = sc.active.data();
   std::int32_t end = 0;
@@ -187,7 +186,7 @@ void World::filter_dormant(Schedule& sc) {
       for (std::int32_t k = b.begin; k < b.end; ++k) {  // branch-free compaction
         const std::int32_t i = in[k];
         out[end] = i;
-        end += awake[base + i] != 0 || asleep[base + i] == 0;
+        end += dormant[base + i] == 0;
       }
     }
     if (end == begin) continue;
@@ -199,16 +198,22 @@ void World::filter_dormant(Schedule& sc) {
   sc.active.resize(static_cast<std::size_t>(end));
 }
 
-// A node changed between awake and asleep: its records' counts follow.
+// A node changed between awake and asleep: its records' counts follow. The
+// active lists are filtered again only if a record's dormancy changed (at
+// 10 000 blades a refilter costs more than the awake ones' solve).
 void World::count_sleep(std::size_t node, int d_awake, int d_asleep) {
-  sleep_changed_ = true;
-  if (adj_dirty_) return;  // recounted with the adjacency
+  if (adj_dirty_) {  // recounted with the adjacency
+    sleep_changed_ = true;
+    return;
+  }
   const float w = node < x_.size() ? w_[node] : sw_[node - x_.size()];
   if (!(w > 0)) return;  // pinned nodes count for no record's dormancy
   for (std::uint32_t k = adj_start_[node]; k < adj_start_[node + 1]; ++k) {
     const std::size_t rec = static_cast<std::size_t>(kind_base_[adj_[k] >> 24]) + (adj_[k] & 0xffffffu);
     rec_awake_[rec] += d_awake;
     rec_asleep_[rec] += d_asleep;
+    const std::uint8_t dormant = rec_awake_[rec] == 0 && rec_asleep_[rec] > 0;
+    if (dormant != rec_dormant_[rec]) rec_dormant_[rec] = dormant, sleep_changed_ = true;
   }
 }
 
@@ -223,6 +228,7 @@ void World::count_all_sleep() {
   kind_base_[kind] = n;
   rec_awake_.assign(static_cast<std::size_t>(n), 0);
   rec_asleep_.assign(static_cast<std::size_t>(n), 0);
+  rec_dormant_.assign(static_cast<std::size_t>(n), 0);
   const Extent e = extent();
   for_each_kind([&](auto& v) {
     using C = typename std::decay_t<decltype(v)>::value_type;
@@ -232,6 +238,7 @@ void World::count_all_sleep() {
       links(v[i], e, d);
       rec_awake_[base + i] = d.awake;
       rec_asleep_[base + i] = d.sleeping;
+      rec_dormant_[base + i] = d.dormant();
     }
   });
   sleep_changed_ = true;
