@@ -10,6 +10,8 @@
 
 #include <glm/vec2.hpp>
 
+#include "physics/maths.h"
+
 namespace fandeck {
 
 struct BladeSnapshot {
@@ -38,5 +40,23 @@ struct FanSnapshot {
   std::vector<int> order;
   std::vector<BladeSnapshot> leaving;  // removed by a reload, flying off screen (drawn on top)
 };
+
+// Every number of the blade and its sub-blades is finite.
+inline bool finite(const BladeSnapshot& b) {
+  if (!finite(b.pivot) || !finite(b.tip) || !finite(b.angle_deg) || !finite(b.width_px)) return false;
+  for (const BladeSnapshot& c : b.children)
+    if (!finite(c)) return false;
+  return true;
+}
+
+// Every number of the fan is finite.
+inline bool finite(const FanSnapshot& s) {
+  if (!finite(s.open) || !finite(s.cover)) return false;
+  for (const BladeSnapshot& b : s.blades)
+    if (!finite(b)) return false;
+  for (const BladeSnapshot& b : s.leaving)
+    if (!finite(b)) return false;
+  return true;
+}
 
 }  // namespace fandeck

@@ -5,11 +5,11 @@
 
 #include <glm/trigonometric.hpp>
 
+#include "physics/maths.h"
+
 namespace fandeck {
 
 namespace {
-
-bool finite(glm::vec2 v) { return std::isfinite(v.x) && std::isfinite(v.y); }
 
 // Keeps coordinates far inside int range whatever the snapshot says.
 constexpr float kCoordLimit = 1.0e6f;
@@ -17,8 +17,8 @@ constexpr float kCoordLimit = 1.0e6f;
 }  // namespace
 
 std::optional<BladeShape> BladeShape::from(const BladeSnapshot& blade, float pivot_width_ratio) {
-  if (!finite(blade.pivot) || !finite(blade.tip) || !std::isfinite(blade.width_px) ||
-      !std::isfinite(blade.angle_deg) || !(blade.width_px > 0.5f))
+  if (!finite(blade.pivot) || !finite(blade.tip) || !finite(blade.width_px) ||
+      !finite(blade.angle_deg) || !(blade.width_px > 0.5f))
     return std::nullopt;
   if (std::abs(blade.pivot.x) > kCoordLimit || std::abs(blade.pivot.y) > kCoordLimit ||
       std::abs(blade.tip.x) > kCoordLimit || std::abs(blade.tip.y) > kCoordLimit ||

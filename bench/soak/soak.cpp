@@ -35,18 +35,6 @@ long rss_kb() {
   return resident * 4;
 }
 
-bool finite(glm::vec2 v) { return std::isfinite(v.x) && std::isfinite(v.y); }
-
-bool finite(const BladeSnapshot& b) {
-  if (!finite(b.pivot) || !finite(b.tip) || !std::isfinite(b.angle_deg) || !std::isfinite(b.width_px)) return false;
-  return std::all_of(b.children.begin(), b.children.end(), [](const BladeSnapshot& c) { return finite(c); });
-}
-
-bool finite(const FanSnapshot& s) {
-  return std::isfinite(s.open) && finite(s.cover) &&
-         std::all_of(s.blades.begin(), s.blades.end(), [](const BladeSnapshot& b) { return finite(b); });
-}
-
 }  // namespace
 
 Soak::Soak(const SoakOptions& options)

@@ -27,13 +27,6 @@ using nlohmann::json;
 
 namespace {
 
-bool finite(const FanSnapshot& s) {
-  std::ostringstream o;
-  for (const auto& b : s.blades) o << b.pivot.x << b.pivot.y << b.tip.x << b.tip.y << b.angle_deg;
-  const std::string text = o.str();
-  return text.find("nan") == std::string::npos && text.find("inf") == std::string::npos;
-}
-
 Contact finger(std::int32_t id, ContactState state, double nx, double ny) {
   Contact c;
   c.id = id;
