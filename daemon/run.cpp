@@ -41,7 +41,10 @@ bool round(Schedule& schedule, Sources& sources, Tables& tables, Display& displa
   // Touches first, at their own stamps: a frame the device sent before a
   // timeout that woke us must reach the recogniser before that timeout
   // fires (a second tap already queued is a double tap, as in a replay).
-  // Then the tables come to now, before anything else acts on them.
+  // Then the tables come to the time poll() returned, before anything else
+  // acts on them, and no further this round (the drawing included): a
+  // kernel stamps a frame as it hands it over, so every frame stamped
+  // before that time has just been read, and each is applied at its stamp.
   const std::vector<std::int64_t> touched = sources.dispatch(schedule, tables);
   for (std::size_t i = 0; i < touched.size(); ++i)
     if (touched[i] >= 0) display.touched(i, touched[i]);

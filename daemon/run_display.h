@@ -62,7 +62,9 @@ class Display {
   void watch(Schedule& schedule, const Tables& tables) const;
   // SDL's queue: window size, keys, the development mouse. False on quit.
   bool pump(Tables& tables);
-  // Draws and presents each screen whose table changed or moves.
+  // Draws and presents each screen whose table changed or moves, as the
+  // tables are: the loop brings them to its time before (never later than
+  // the time it read before draining the touchscreens).
   void frame(Tables& tables);
   // Frames, frame times and input-to-present latency counted into `metrics`.
   void report_to(Metrics& metrics) { metrics_ = &metrics; }

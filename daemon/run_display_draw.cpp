@@ -38,8 +38,11 @@ void Display::frame(std::size_t i, Tables& tables) {
   if (s.black) s.dirty = true;  // woken
   s.black = false;
   if (!s.dirty && tables.at_rest(i)) return;
+  // The tables as the loop left them, at the time it read before draining
+  // the touchscreens. Stepping them on to a clock read now would pass the
+  // stamps of frames that came in since: read next round, they could only
+  // be applied late (the live fan then ended apart from a replay's).
   const std::int64_t start = monotonic_us();
-  tables.advance_to(start);
   draw(i, tables);
   if (!s.renderer->present()) {  // waits for vsync on a real display
     lost_ = std::string("presenting a frame failed: ") + SDL_GetError();

@@ -128,7 +128,8 @@ void MockTouchscreen::plug() {
     std::lock_guard lock(mutex_);
     written_ = taken_ = 0;
   }
-  base_us_ = 0;  // set by the first write: events are stamped from then on
+  base_us_ = shift_us_ = 0;  // set by the first write: events are stamped from then on
+  delivered_.clear();
   state_ = std::make_unique<EvdevState>(state_->device());  // a device plugged in starts untouched
   const std::string root = root_dir();
   std::filesystem::create_directories(root + "/dev/input");
@@ -212,11 +213,17 @@ bool MockTouchscreen::wait_taken(const Pump& pump) {
 }
 
 bool MockTouchscreen::write_frame(const std::vector<RawEvent>& frame, const Pump& pump) {
-  if (base_us_ == 0) base_us_ = monotonic_us() + lead_us_ - (frame.empty() ? 0 : frame.front().t_us);
+  const std::int64_t first_t = frame.empty() ? 0 : frame.front().t_us;
+  if (base_us_ == 0) base_us_ = monotonic_us() + lead_us_ - first_t;
+  // Behind: half a second ahead from here on (see lead()).
+  constexpr std::int64_t ahead_us = 500'000;
+  if (const std::int64_t now = monotonic_us(); lead_us_ > 0 && base_us_ + shift_us_ + first_t < now + ahead_us)
+    shift_us_ = now + ahead_us - base_us_ - first_t;
   std::vector<input_event> buf;
   for (const RawEvent& e : frame) {
     input_event ev{};
-    const std::int64_t t = base_us_ + e.t_us;
+    const std::int64_t t = base_us_ + shift_us_ + e.t_us;
+    delivered_.push_back(RawEvent{e.t_us + shift_us_, e.type, e.code, e.value});
     ev.input_event_sec = static_cast<decltype(ev.input_event_sec)>(t / 1'000'000);
     ev.input_event_usec = static_cast<decltype(ev.input_event_usec)>(t % 1'000'000);
     ev.type = e.type;

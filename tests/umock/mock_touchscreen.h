@@ -54,7 +54,15 @@ class MockTouchscreen {
   // Stamps the events `us` ahead of the clock (before the first write): a
   // reader slower than the recording still has each frame before its
   // stamp comes round, as when a real panel's frames are read on time.
+  // And never hands a frame over later than that: a kernel stamps a frame
+  // as it hands it over, so a reader's clock can never have passed the
+  // stamp of a frame it has not read. A writer that fell behind (this
+  // process starved under load) moves that frame and the rest of the
+  // recording later, to half a second ahead; delivered() says where.
   void lead(std::int64_t us) { lead_us_ = us; }
+  // The events as written since plug(), their times on the recording's
+  // clock (stamp - base_us()): the recording a reader saw.
+  const std::vector<RawEvent>& delivered() const { return delivered_; }
   EvdevState& state() { return *state_; }
 
   // Called while waiting for a reader: read the source under test (in this
@@ -78,8 +86,10 @@ class MockTouchscreen {
   std::string node_, parent_syspath_, syspath_, udev_db_;
   int number_ = 0;
   std::unique_ptr<EvdevState> state_;
-  std::int64_t base_us_ = 0;
+  std::int64_t base_us_ = 0;   // the first frame's: recording time -> stamp
+  std::int64_t shift_us_ = 0;  // how much later a writer that fell behind stamps the rest
   std::int64_t lead_us_ = 0;
+  std::vector<RawEvent> delivered_;
   int master_ = -1, slave_ = -1;
   void* handler_ = nullptr;  // UMockdevIoctlBase*
   std::mutex mutex_;

@@ -9,11 +9,13 @@
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
 #include <iostream>
 
 #include "daemon/config.h"
 #include "daemon/gesture_json.h"
 #include "daemon/mt_decoder.h"
+#include "daemon/recording.h"
 #include "daemon/settings.h"
 #include "daemon/table.h"
 #include "run_daemon.h"
@@ -87,8 +89,13 @@ std::vector<json> replay_gestures(const Recording& rec) {
 }
 
 // `fandeck replay FILE --dump-state`: the fan at rest after the recording.
-json replay_state(const std::string& trace, const std::string& config) {
-  const std::string out = (std::filesystem::temp_directory_path() / ("fandeck-umock-run-" + std::to_string(getpid()) + ".json")).string();
+json replay_state(const Recording& rec, const std::string& config) {
+  const std::filesystem::path base = std::filesystem::temp_directory_path() / ("fandeck-umock-run-" + std::to_string(getpid()));
+  const std::string trace = base.string() + ".yml", out = base.string() + ".json";
+  {
+    std::ofstream file(trace);
+    write_libinput_record(rec, file);
+  }
   const std::string cmd = "SDL_VIDEODRIVER=offscreen " + std::string(FANDECK_BIN) + " replay " + trace +
                           " --headless --fast --until-rest --renderer cpu --size 640x400 --config " + config +
                           " --dump-state " + out + " >/dev/null 2>&1";
@@ -96,6 +103,7 @@ json replay_state(const std::string& trace, const std::string& config) {
   std::ifstream in(out);
   json j = json::parse(in, nullptr, false);
   std::filesystem::remove(out);
+  std::filesystem::remove(trace);
   REQUIRE(j.is_object());
   return j["fan"];
 }
@@ -167,8 +175,12 @@ void run_matches_replay(const std::string& name, const std::string& backend, int
   const std::int64_t span = rec.events.back().t_us - rec.events.front().t_us;
   mock.lead(span + 500'000);
   REQUIRE(mock.play(rec.events, [&] { sub.drain(); }));
-  const std::vector<json> want = replay_gestures(rec);
-  const json fan = replay_state(path, d.config);
+  // Replayed as the device delivered it: the recording's times, unless the
+  // writer fell behind under load and stamped the rest later (lead()).
+  Recording delivered = rec;
+  delivered.events = mock.delivered();
+  const std::vector<json> want = replay_gestures(delivered);
+  const json fan = replay_state(delivered, d.config);
   json last;
   const bool settled = d.wait_state([&](const json& live) {
     sub.drain();
@@ -190,23 +202,20 @@ void run_matches_replay(const std::string& name, const std::string& backend, int
 
 }  // namespace
 
-// These were hidden while `fandeck run` seemed to take only the first
-// touches of a mocked device: the daemon had every touch and gesture, but
-// the test subscribed without waiting for the daemon's answer, and the
-// gestures published before the daemon read the `subscribe` line (the
-// stamps' lead has the first taps recognised at once) went to nobody.
-// That is fixed, and both pass on a quiet machine (run them with
-// `test-umock "[run-live]"`), but they stay hidden: on a clean-clone CI run
-// with both cores busy the libevdev one ended the one-drag trace with blade
-// 0 at -41.0 degrees against replay's -48.5 (the live fan's state still
-// depends on load somewhere: not yet found).
-TEST_CASE("fandeck run on a mocked touchscreen through libevdev gives replay's gestures and final fan state", "[.][run-live]") {
+// Under load (both cores busy) these once ended the one-drag trace with a
+// blade degrees away from replay's. Two causes, both of a frame read after
+// the loop's clock had passed its stamp, which the table can only apply at
+// its own time: the mock, starved, wrote frames after their stamps (a
+// kernel never does; lead() now restamps the rest as a kernel would), and
+// Display::frame stepped the tables to a clock read after the sources were
+// drained (it now draws them at the round's time).
+TEST_CASE("fandeck run on a mocked touchscreen through libevdev gives replay's gestures and final fan state", "[run-live]") {
   SKIP_UNLESS(unavailable());
   int number = 40;
   for (const char* name : run_traces) run_matches_replay(name, "libevdev", number++);
 }
 
-TEST_CASE("fandeck run on a mocked touchscreen through libinput gives replay's gestures and final fan state", "[.][run-live]") {
+TEST_CASE("fandeck run on a mocked touchscreen through libinput gives replay's gestures and final fan state", "[run-live]") {
   SKIP_UNLESS(unavailable());
   SKIP_UNLESS(no_udev_database());  // the seat must see a device present at its start
   int number = 44;
