@@ -75,9 +75,21 @@ TEST_CASE("the display lost while running: a clear log line and exit 1") {
   CHECK_THAT(log.str(), !Catch::Contains("fandeck: stopping"));
 }
 
-// Hidden ([.]): in the merged tree (GPU renderer, metrics) its descriptor
-// wait did not settle within the run, taking minutes; run it by name
-// (test-hostile "1 000 control clients*") while that is found out.
+namespace {
+// A `state` answer: the state's top level has gained fields before "ok"
+// (frames_presented, latency_ms, mode), so it is read as JSON, not by its
+// first bytes (matching those, no answer counted, and the wait for the
+// descriptors to come back asked 20 000 times: the minutes it once took).
+bool is_state(const std::string& reply) {
+  const json j = json::parse(reply, nullptr, false);
+  return j.is_object() && j.value("ok", false) && j.contains("state");
+}
+}  // namespace
+
+// Hidden ([.]): with the answers now counted, the wait for the descriptors
+// to come back still does not settle (a run of it by name,
+// test-hostile "1 000 control clients*", passed the counts and was stopped
+// after 120 s in that wait): not yet found.
 TEST_CASE("1 000 control clients at once: bounded, no descriptor leaks, the daemon goes on", "[.]") {
   // The CPU renderer: a GL driver may open descriptors of its own after the
   // first frame, which would blur the count this test is about.
@@ -97,16 +109,25 @@ TEST_CASE("1 000 control clients at once: bounded, no descriptor leaks, the daem
     std::string reply;
     char c;
     while (::read(fd, &c, 1) == 1 && c != '\n') reply += c;
-    if (reply.rfind(R"({"ok":true,"state":)", 0) == 0) ++answered;
+    if (is_state(reply)) ++answered;
     if (reply == R"({"error":"too many clients","ok":false})") ++refused;
     ::close(fd);
   }
   CHECK(answered + refused == 1000);  // everyone heard back
   CHECK(answered >= 32);              // at least a full house was served
   CHECK(test::fd_count(d.pid) <= fds_before + 32);
-  // Every closed client is let go: the descriptors come back.
+  // Every closed client is let go: the descriptors come back. Counted while
+  // the asking connection is open (the daemon reaps it on its next round).
   bool back = false;
-  for (int i = 0; i < 20000 && !back; ++i) back = test::ask(d.sock, "state").rfind(R"({"ok":true)", 0) == 0 && test::fd_count(d.pid) <= fds_before;
+  for (int i = 0; i < 20000 && !back; ++i) {
+    const int probe = test::connect_to(d.sock);
+    (void)::write(probe, "state\n", 6);
+    std::string reply;
+    char c;
+    while (::read(probe, &c, 1) == 1 && c != '\n') reply += c;
+    back = is_state(reply) && test::fd_count(d.pid) <= fds_before + 1;
+    ::close(probe);
+  }
   CHECK(back);
   CHECK(d.wait_state([](const json& fan) { return fan["grid"] == true; }));
 }
