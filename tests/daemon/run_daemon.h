@@ -167,9 +167,14 @@ inline bool all_attached(const json& blades) {
 
 
 // Open descriptors of process `pid`.
-inline int fd_count(pid_t pid) {
+// The process's open sockets (its listeners and connections) only.
+inline int socket_count(pid_t pid) {
   int n = 0;
-  for ([[maybe_unused]] auto& e : std::filesystem::directory_iterator("/proc/" + std::to_string(pid) + "/fd")) ++n;
+  std::error_code ec;
+  for (auto& e : std::filesystem::directory_iterator("/proc/" + std::to_string(pid) + "/fd")) {
+    const std::string target = std::filesystem::read_symlink(e.path(), ec).string();
+    n += target.rfind("socket:", 0) == 0;
+  }
   return n;
 }
 

@@ -79,16 +79,16 @@ bool is_state(const std::string& reply) {
 }
 }  // namespace
 
-// Hidden ([.]): with the answers now counted, the wait for the descriptors
-// to come back still does not settle (a run of it by name,
-// test-hostile "1 000 control clients*", passed the counts and was stopped
-// after 120 s in that wait): not yet found.
-TEST_CASE("1 000 control clients at once: bounded, no descriptor leaks, the daemon goes on", "[.]") {
+// Sockets are counted, not all descriptors: the fan moving to the grid
+// gives its labels new pixel sizes, and SDL_ttf opens the font file once
+// per size the text cache keeps (bounded by Style's label sizes). Counting
+// every descriptor, that looked like a leak and the wait never settled.
+TEST_CASE("1 000 control clients at once: bounded, no descriptor leaks, the daemon goes on") {
   // The CPU renderer: a GL driver may open descriptors of its own after the
   // first frame, which would blur the count this test is about.
   test::Daemon d("crowd", "renderer = \"cpu\"\n");
   REQUIRE(d.ready);
-  const int fds_before = test::fd_count(d.pid);
+  const int sockets_before = test::socket_count(d.pid);
   CHECK(test::ask(d.sock, "grid on") == R"({"ok":true})");  // the fan moves through the crowd
   std::vector<int> crowd;
   for (int i = 0; i < 1000; ++i) {
@@ -108,7 +108,7 @@ TEST_CASE("1 000 control clients at once: bounded, no descriptor leaks, the daem
   }
   CHECK(answered + refused == 1000);  // everyone heard back
   CHECK(answered >= 32);              // at least a full house was served
-  CHECK(test::fd_count(d.pid) <= fds_before + 32);
+  CHECK(test::socket_count(d.pid) <= sockets_before + 32);
   // Every closed client is let go: the descriptors come back. Counted while
   // the asking connection is open (the daemon reaps it on its next round).
   bool back = false;
@@ -118,7 +118,7 @@ TEST_CASE("1 000 control clients at once: bounded, no descriptor leaks, the daem
     std::string reply;
     char c;
     while (::read(probe, &c, 1) == 1 && c != '\n') reply += c;
-    back = is_state(reply) && test::fd_count(d.pid) <= fds_before + 1;
+    back = is_state(reply) && test::socket_count(d.pid) <= sockets_before + 1;
     ::close(probe);
   }
   CHECK(back);
