@@ -45,15 +45,21 @@ inline int connect_to(const std::string& path) {
   return fd;
 }
 
+// One line from `fd`, without its newline ("" if the peer hung up first).
+inline std::string read_line(int fd) {
+  std::string reply;
+  char c;
+  while (::read(fd, &c, 1) == 1 && c != '\n') reply += c;
+  return reply;
+}
+
 // One command, one reply line ("" if the daemon dropped us).
 inline std::string ask(const std::string& path, const std::string& line) {
   int fd = connect_to(path);
   if (fd < 0) return "no connection";
   std::string out = line + "\n";
   (void)::write(fd, out.data(), out.size());
-  std::string reply;
-  char c;
-  while (::read(fd, &c, 1) == 1 && c != '\n') reply += c;
+  std::string reply = read_line(fd);
   ::close(fd);
   return reply;
 }

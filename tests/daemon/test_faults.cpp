@@ -99,9 +99,7 @@ TEST_CASE("1 000 control clients at once: bounded, no descriptor leaks, the daem
   }
   int answered = 0, refused = 0;
   for (int fd : crowd) {
-    std::string reply;
-    char c;
-    while (::read(fd, &c, 1) == 1 && c != '\n') reply += c;
+    const std::string reply = test::read_line(fd);
     if (is_state(reply)) ++answered;
     if (reply == R"({"error":"too many clients","ok":false})") ++refused;
     ::close(fd);
@@ -115,10 +113,7 @@ TEST_CASE("1 000 control clients at once: bounded, no descriptor leaks, the daem
   for (int i = 0; i < 20000 && !back; ++i) {
     const int probe = test::connect_to(d.sock);
     (void)::write(probe, "state\n", 6);
-    std::string reply;
-    char c;
-    while (::read(probe, &c, 1) == 1 && c != '\n') reply += c;
-    back = is_state(reply) && test::socket_count(d.pid) <= sockets_before + 1;
+    back = is_state(test::read_line(probe)) && test::socket_count(d.pid) <= sockets_before + 1;
     ::close(probe);
   }
   CHECK(back);

@@ -40,10 +40,8 @@ TEST_CASE("fandeck run: oversized and stalled clients never stall the daemon") {
   const int big = connect_to(d.sock);
   const std::string huge(64 * 1024, 'x');
   (void)::write(big, huge.data(), huge.size());
-  std::string reply;
+  CHECK(read_line(big) == R"({"error":"command longer than 4096 bytes","ok":false})");
   char c;
-  while (::read(big, &c, 1) == 1 && c != '\n') reply += c;
-  CHECK(reply == R"({"error":"command longer than 4096 bytes","ok":false})");
   CHECK(::read(big, &c, 1) <= 0);
   ::close(big);
   std::vector<int> stalled;
