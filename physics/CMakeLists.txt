@@ -4,6 +4,7 @@ add_library(fandeck_physics STATIC
   stiffness.cpp
   world.cpp
   world_step.cpp
+  world_ride.cpp
   world_sleep.cpp
   world_order.cpp
   magic.cpp

@@ -120,14 +120,14 @@ void Fan::declare() {
     Blade& b = blades_[i];
     int r0 = b.pivot;
     float further = std::max(P.sub_first_deg - P.sub_open_deg, 0.0f);  // the first, from its blade
-    for (int sb : b.sub_body) {
-      const int q = world_.body(sb).first;
+    for (std::size_t j = 0; j < b.sub_body.size(); ++j) {
+      const int q = world_.body(b.sub_body[j]).first;
       AngleRange lo = ordering(range(q, q + 1, 0, kPi, b.bloom, rad(P.sub_min_deg)));
       AngleRange hi = ordering(range(q, q + 1, -0.5f * kPi, rad(P.closed_deg), b.bloom, 0,
                                      rad(P.sub_max_deg + further - P.closed_deg)));
       lo.r0 = hi.r0 = r0, lo.r1 = hi.r1 = r0 + 1;
-      b.sub_order.push_back(world_.add(lo, Stiffness::rigid(), rule(Rule::ordered)));
-      b.sub_order.push_back(world_.add(hi, Stiffness::rigid(), rule(Rule::blooming, i)));
+      b.sub_order.push_back(world_.add(lo, Stiffness::rigid(), rule(Rule::sub_ordered, i, true)));
+      b.sub_order.push_back(world_.add(hi, Stiffness::rigid(), rule(Rule::blooming, i, true)));
       r0 = q, further = 0;
     }
   }
@@ -180,11 +180,14 @@ void Fan::declare_subs(int i) {
   const Stiffness spread = Stiffness::spring(P.spread_hz, P.spread_zeta);
   for (std::size_t j = 0; j < b.sub_body.size(); ++j) {
     const int q = world_.body(b.sub_body[j]).first;
-    world_.add(Pivot{.p = q, .a = b.pivot, .b = b.tip, .t = sub_hinge()});
+    world_.add(Pivot{.p = q, .a = b.pivot, .b = b.tip, .t = sub_hinge()}, Stiffness::rigid(), rule(Rule::sub_hinged, i, true));
     const float bloomed = rad(P.sub_first_deg + P.sub_open_deg * static_cast<float>(j));
     AngleRange slot = range(q, q + 1, 0, 0, b.bloom, bloomed, bloomed);
     slot.r0 = b.pivot, slot.r1 = b.tip;
-    b.sub_slot.push_back(world_.add(slot, spread, rule(Rule::family, i)));
+    b.sub_slot.push_back(world_.add(slot, spread, rule(Rule::family, i, true)));
+    const float at[2] = {sub_hinge(), sub_hinge() + P.sub_length / P.blade_length};  // along the blade
+    for (int k = 0; k < 2; ++k)  // folded, the family lies on the blade (see carried())
+      b.sub_rider.push_back(world_.add_rider(q + k, b.pivot, b.tip, {at[k], 0}, rule(Rule::carried, i)));
   }
 }
 

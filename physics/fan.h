@@ -18,6 +18,7 @@
 #include <array>
 #include <cstdint>
 #include <map>
+#include <tuple>
 #include <utility>
 #include <vector>
 
@@ -128,7 +129,12 @@ class Fan {
 
  private:
   // The conditions of the constraint table (fan.cpp), per blade where it matters.
-  enum class Rule : std::uint8_t { ordered, spacing, grouped, pinned, locked, turning, loose, grid, blooming, family, anchored };
+  // A family's records are solved only while it is not carried:
+  // rule(r, i, true) is rule r and not carried(i).
+  enum class Rule : std::uint8_t {
+    ordered, spacing, grouped, pinned, locked, turning, loose, grid, blooming, family, anchored,
+    sub_ordered, sub_hinged, carried
+  };
   struct Blade {
     int body = -1, pivot = -1, tip = -1, bloom = -1;  // bloom: scalar
     ConstraintId hinge, gap_min, gap_max, span, spread, group, lock, turn, hold[2], level, edge[2], bloom_goal;
@@ -141,6 +147,7 @@ class Fan {
     std::vector<ConstraintId> sub_order;  // each sub-blade's ordering pair (min, max gap), in order
     std::vector<ConstraintId> sub_hold;   // the grid's pull on each sub-blade's particles, pairs in order
     std::vector<ConstraintId> sub_slot;   // each sub-blade's place on the blade, times the bloom
+    std::vector<int> sub_rider;           // each sub-blade's two particles, riders on the blade
   };
   struct Finger { int id = -1; Part part; ConstraintId grip; };  // id -1: free slot
   struct Carry;  // fan_adopt.cpp: a reload's state transfer, departures and relayout
@@ -152,7 +159,7 @@ class Fan {
   void declare_subs(int i);
   void declare_grid(int i, Stiffness grid);
   bool holds(Rule r, int blade) const;
-  int rule(Rule r, int blade = -1);
+  int rule(Rule r, int blade = -1, bool of_family = false);
   int add_blade_body(glm::vec2 pivot, float angle, float length, float inverse_mass);
   float sub_hinge() const;
   bool seated(int b) const { return world_.enabled(blades_[b].hinge); }
@@ -180,6 +187,8 @@ class Fan {
   int cover_fingers() const;
   bool held(Part part) const;  // a finger on that part itself
   bool held_family(int blade) const;  // a finger on one of its sub-blades
+  bool carried(int blade) const;      // its folded family rides it, not solved
+  bool stacked(int blade) const;      // it and its family asleep, the family folded on it
 
   Catalogue cat_;
   FanParams params_;
@@ -191,7 +200,7 @@ class Fan {
   glm::vec2 size_{1280, 800};
   bool magic_ = true, locked_ = false, grid_ = false;
   int reorient_ = -1, blooms_ = 0;
-  std::map<std::pair<Rule, int>, int> rules_;  // (rule, blade) -> its condition
+  std::map<std::tuple<Rule, int, bool>, int> rules_;  // (rule, blade, of_family) -> its condition
   std::vector<Leaving> leaving_;  // blades a reload removed, flying off screen
   Flight relayout_;               // the cover, flying to a reload's new layout
   std::array<glm::vec2, 2> flinch_from_{};  // the cover's ends when a tear was armed: the jerk springs back there

@@ -46,11 +46,12 @@ bool Fan::holds(Rule r, int i) const {
     return world_.scalar(blades_[i].bloom) < 0.999f || world_.get<ScalarGoal>(blades_[i].bloom_goal).goal < 0.5f;
   };
   switch (r) {
-    // Sub-blades (i < 0) keep their order on their blade, but not in the
-    // grid, where they fold onto it as it flies: with their minimum gaps on,
-    // bloomed families folding in flight fought the pull to their cells at
-    // the engine's speed cap for minutes (bench-soak --seed 6).
-    case Rule::ordered: return magic_ && (i < 0 ? !grid_ : seated(i));
+    case Rule::ordered: return magic_ && seated(i);
+    // Sub-blades keep their order on their blade, but not in the grid, where
+    // they fold onto it as it flies: with their minimum gaps on, bloomed
+    // families folding in flight fought the pull to their cells at the
+    // engine's speed cap for minutes (bench-soak --seed 6).
+    case Rule::sub_ordered: return magic_ && !grid_;
     case Rule::spacing: return magic_ && seated(i) && spacing();
     case Rule::grouped:
       return magic_ && seated(i) && !spacing() && !locked() && !grid_ && reorient_ < 0 && !held({Part::Kind::blade, i});
@@ -69,15 +70,54 @@ bool Fan::holds(Rule r, int i) const {
     case Rule::family: return magic_ && (blooming() || !held_family(i));
     case Rule::anchored: return cover_fingers() == 0 && reorient_ < 0;
     case Rule::pinned: return cover_fingers() == 0;
+    case Rule::sub_hinged: return true;
+    case Rule::carried: return carried(i);
   }
   return false;
 }
 
+// A folded family lies flat on its blade: once both are asleep there, its
+// sub-blades ride the blade (World::add_rider) instead of being solved:
+// eight rods per blade, to the 8 sweeps such chains need, were three
+// quarters of a moving fan's step. A bloom, a finger on a sub-blade, or the
+// fan opening or closing ends the ride, from where the blade took them, at
+// its velocity: as the spacing springs swing every blade at once, the
+// families' give is the blades' flutter (solved, the last blade swings 5.7
+// degrees past its slot; carried, 1.1).
+bool Fan::carried(int i) const {
+  const Blade& b = blades_[i];
+  if (b.sub_rider.empty() || held_family(i) || spacing()) return false;
+  if (world_.get<ScalarGoal>(b.bloom_goal).goal > 0.5f || world_.scalar(b.bloom) > 0) return false;
+  return world_.riding(b.sub_rider[0]) || stacked(i);
+}
+
+// The blade and its family asleep, every sub-blade within half a pixel of
+// its folded place: getting on snaps it there, which nobody sees. Only
+// asleep: a carried family does not weigh on its blade (World::add_rider),
+// so getting on while the blade still moved took the family's drag off it
+// and kicked it (a fan opened by a tap came to rest 0.17 s later).
+bool Fan::stacked(int i) const {
+  const Blade& b = blades_[i];
+  if (!world_.asleep(b.pivot) || !world_.asleep(b.tip)) return false;
+  const glm::vec2 a = world_.x(b.pivot), e = world_.x(b.tip) - a;
+  const float at[2] = {sub_hinge(), sub_hinge() + params_.sub_length / params_.blade_length};
+  for (int sb : b.sub_body) {
+    const int q = world_.body(sb).first;
+    for (int k = 0; k < 2; ++k) {
+      const glm::vec2 dx = world_.x(q + k) - (a + at[k] * e);
+      if (!world_.asleep(q + k) || glm::dot(dx, dx) > 0.25f) return false;
+    }
+  }
+  return true;
+}
+
 // One condition per rule and blade, shared by every constraint under it: the
 // world reads each once a substep (not once per sub-blade, hold and edge).
-int Fan::rule(Rule r, int i) {
-  const auto [at, added] = rules_.try_emplace({r, i}, -1);
-  if (added) at->second = world_.add_condition([this, r, i](const World&) { return holds(r, i); });
+int Fan::rule(Rule r, int i, bool of_family) {
+  const auto [at, added] = rules_.try_emplace({r, i, of_family}, -1);
+  if (added)
+    at->second =
+        world_.add_condition([this, r, i, of_family](const World&) { return holds(r, i) && !(of_family && carried(i)); });
   return at->second;
 }
 

@@ -83,6 +83,7 @@ int World::add_particle(glm::vec2 x, float inverse_mass) {
   rest_.push_back({0, 0});
   w_.push_back(inverse_mass);
   wk_.push_back(inverse_mass);
+  riding_.push_back(0);
   const auto at = x_.size() - 1;  // particle nodes come before scalar nodes
   calm_.insert(calm_.begin() + static_cast<std::ptrdiff_t>(at), 0);
   asleep_.insert(asleep_.begin() + static_cast<std::ptrdiff_t>(at), 0);
@@ -95,6 +96,7 @@ int World::add_particle(glm::vec2 x, float inverse_mass) {
 void World::set_inverse_mass(int i, float w) {
   if (!finite(w) || w < 0) misuse("World::set_inverse_mass: not >= 0");
   const auto k = static_cast<std::size_t>(particle(i));
+  if (riding_[k]) misuse("World::set_inverse_mass: the particle rides (its frame moves it)");
   if (w_[k] == 0 && w == 0) return;
   wake_particle(i);
   if (w_[k] == 0) ++awake_free_;
@@ -227,6 +229,7 @@ int World::add_condition(std::function<bool(const World&)> predicate) {
   if (conds_.size() >= 32767) misuse("World::add_condition: too many conditions");
   conds_.push_back(std::move(predicate));
   cond_val_.push_back(1);
+  cond_flip_.push_back(0);
   conds_stale_ = true;
   return static_cast<int>(conds_.size() - 1);
 }

@@ -125,6 +125,19 @@ class World {
   int add_condition(std::function<bool(const World&)> predicate);
   void conditions_changed() { conds_stale_ = true; }  // re-read them before the next step
 
+  // --- riders: particles carried rigidly by two others (world_ride.cpp) ---
+  // While `condition` holds, free particle p is not simulated: after each
+  // substep it is put at x_a + u e + v perp(e) (e = x_b - x_a, (u, v) =
+  // local), its x_prev likewise from the frame's, so it moves with the
+  // frame's velocity; it does not weigh on the frame (world_ride.cpp says
+  // why). To the constraints it is a sleeper: those on riders alone rest;
+  // those that also link simulated particles must be off under the same
+  // condition (the caller's). It gets on at the end of a substep in which
+  // the condition holds, and off as the conditions are read, going on from
+  // where the frame took it, at that velocity.
+  int add_rider(int p, int a, int b, glm::vec2 local, int condition);
+  bool riding(int rider) const;
+
   // --- constraints, solved in creation order ---
   template <class C>
   ConstraintId add(C c, Stiffness s = Stiffness::rigid(), int condition = -1);
@@ -207,6 +220,12 @@ class World {
   void wake_scalar(int s);
   void wake_all();
   void moved_pinned(int i);
+  struct Rider;
+  void rides_off();
+  void rides_on();
+  void place(const Rider& r);
+  void place_riders();
+  void wake_flipped();
   void rouse(int node);  // node: particle, or particle_count() + scalar
   void fall_asleep(int node);
   void rebuild_adjacency();
@@ -235,7 +254,7 @@ class World {
   std::vector<Body> bodies_;
   std::vector<float> s_, sp_, sw_, s_lo_, s_hi_;
   std::vector<std::function<bool(const World&)>> conds_;
-  std::vector<std::uint8_t> cond_val_;
+  std::vector<std::uint8_t> cond_val_, cond_flip_;  // value; changed at the last reading
   bool conds_stale_ = true;  // something a condition may read changed since they were read
   std::vector<Stiffness> stiff_;
   std::vector<StiffnessCoeffs> coeffs_;
@@ -275,6 +294,12 @@ class World {
   int sleepers_ = 0, awake_free_ = 0;      // nodes asleep; free nodes awake
   bool adj_dirty_ = true;
   float decay_ = 1;
+
+  // Riders (see add_rider), and whether each particle rides now.
+  struct Rider { std::int32_t p, a, b; glm::vec2 local; std::int16_t condition; bool on; };
+  std::vector<Rider> riders_;
+  std::vector<std::int16_t> ride_conds_;  // the riders' conditions, each once
+  std::vector<std::uint8_t> riding_;
 
   std::int64_t steps_ = 0;
   std::int64_t repairs_ = 0;

@@ -27,7 +27,7 @@ void World::wake_scalar(int s) {
 void World::rouse(int node) {
   const auto n = static_cast<std::size_t>(node);
   calm_[n] = 0;
-  if (!asleep_[n]) return;
+  if (!asleep_[n] || (n < riding_.size() && riding_[n])) return;  // a rider wakes only by getting off
   asleep_[n] = 0;
   --sleepers_;
   ++awake_free_;

@@ -41,12 +41,28 @@ bool World::evaluate_conditions() {
   bool changed = false;
   for (std::size_t c = 0; c < conds_.size(); ++c) {
     const std::uint8_t v = conds_[c](*this) ? 1 : 0;
-    changed |= v != cond_val_[c];
+    cond_flip_[c] = v != cond_val_[c];
+    changed |= cond_flip_[c] != 0;
     cond_val_[c] = v;
   }
-  if (changed) wake_all();  // constraints came or went: nothing rests on the old set
+  if (changed) wake_flipped();
   conds_stale_ = false;
   return changed;
+}
+
+// Constraints came: what they link wakes. The rest sleeps on, and so does
+// what a constraint that went held: with no gravity, a sleeper it held has
+// nothing else pulling it, and waking then depended on when the conditions
+// were read, so a sleeping world stepped and one whose idle steps were
+// skipped parted (a folded family gets on its blade once both sleep).
+void World::wake_flipped() {
+  for_each_kind([&](auto& v) {
+    for (auto& c : v) {
+      const auto k = static_cast<std::size_t>(c.head.condition);
+      if (c.head.condition >= 0 && cond_flip_[k] && cond_val_[k]) wake_links(c);
+    }
+  });
+  active_dirty_ = true;
 }
 
 void World::step() {
@@ -124,6 +140,7 @@ void World::substep_once(std::int64_t n) {
   advance_morphs(n);
   integrate(static_cast<float>(h));
   evaluate_conditions();
+  if (!riders_.empty()) rides_off();
   if (adj_dirty_) rebuild_adjacency();
   if (sleepers_ > 0 && awake_free_ > 0) propagate_wake();
   // Sweep parity runs on across substeps, so one sweep per substep still
@@ -131,6 +148,7 @@ void World::substep_once(std::int64_t n) {
   const std::int64_t sweeps = n * config_.iterations;
   for (int it = 0; it < config_.iterations; ++it) solve(n, it == 0, ((sweeps + it) & 1) != 0);
   sanitize(static_cast<float>(h));
+  if (!riders_.empty()) rides_on(), place_riders();  // after the frames' last move
   conds_stale_ = true;  // the sweeps moved what the conditions read (then it may all sleep)
 }
 
