@@ -322,15 +322,15 @@ bool Fan::set_grid(bool on, std::int64_t t_us) {
   if (on == grid_) return true;
   reorient(-1, t_us);
   const float cover = angle({Part::Kind::cover});
+  if (on) capture_grid_rel(cover);
   for (int i = 0; i < blade_count(); ++i) {
     Blade& b = blades_[i];
     if (on) {
-      if (attached(i)) b.grid_rel = wrapped_difference(angle({Part::Kind::blade, i}), cover);
       land_all(i);
       seat(i, false);
       world_.get<ScalarGoal>(b.bloom_goal).goal = 0;
-    } else {  // back into the fan as they were
-      dock(i, params_.grid_s, cover + b.grid_rel);
+    } else {  // back into the fan as they were, or to their slots if it opens, closes or is closed
+      dock(i, params_.grid_s, cover + (spacing() ? rad(params_.open_deg) * static_cast<float>(i + 1) * open() : b.grid_rel));
     }
   }
   grid_ = on;

@@ -180,6 +180,7 @@ class Fan {
   void capture_family(int blade, bool even);
   void aim(ConstraintId id, float angle);
   void place_cells();
+  void capture_grid_rel(float cover);
   void apply_magic();
   float slot_angle(int b) const;
   Pose cell(int b) const;

@@ -13,6 +13,12 @@ void Fan::dock(int i, float seconds, float angle) {
   b.docking = true;
   world_.conditions_changed();  // loose
   fly_body(world_, b.flight, {world_.x(ring_), angle}, seconds);
+  // A folded family flies with it, folded; a bloomed one (bloomed in the
+  // grid, or torn off bloomed) comes on its hinges and slots: flown to the
+  // folded place while its slots held it bloomed, the deadline won at the
+  // end by moving sub-blades 150 px a sweep, and the fan flew apart at the
+  // speed cap (bench-soak: every few hours).
+  if (expanded(i)) return;
   const glm::vec2 hinge = world_.x(ring_) + sub_hinge() * params_.blade_length * unit_at(angle);
   for (const Flight& f : b.sub_flight) fly_body(world_, f, {hinge, angle}, seconds);
 }

@@ -189,4 +189,31 @@ FanSnapshot Fan::snapshot() const {
   return s;
 }
 
+// Where each blade comes back to from the grid, from the cover: an attached
+// blade where it is, a loose one between its attached neighbours (it was
+// torn off, and its last angle may lie anywhere): all in order, so that
+// landing seats none out of it. One that landed out of order met the
+// rigid ordering 80 degrees off, was swung back in one sweep and threw
+// the fan about at the speed cap (bench-soak --seed 6).
+void Fan::capture_grid_rel(float cover) {
+  const int n = blade_count();
+  const float gap = params_.min_deg * kPi / 180;
+  auto rel = [&](int i) {
+    const float a = wrapped_difference(angle({Part::Kind::blade, i}), cover);
+    return a < 0 ? a + kTwoPi : a;
+  };
+  for (int i = 0; i < n; ++i) {
+    if (attached(i)) {
+      blades_[i].grid_rel = rel(i);
+      continue;
+    }
+    int lo = i - 1, hi = i + 1;
+    while (lo >= 0 && !attached(lo)) --lo;
+    while (hi < n && !attached(hi)) ++hi;
+    const float from = lo >= 0 ? rel(lo) : 0.0f, to = hi < n ? rel(hi) : kTwoPi - gap;
+    const int k = i - lo, slots = hi - lo;  // the loose ones share the room evenly
+    blades_[i].grid_rel = from + (to - from) * static_cast<float>(k) / static_cast<float>(slots);
+  }
+}
+
 }  // namespace fandeck

@@ -142,3 +142,50 @@ TEST_CASE("fan 4b: a big closed fan opens when its cover is turned away, even wi
     CHECK(swing < 6);                      // the cover follows the finger, no wild swing
   }
 }
+
+namespace {
+// The fastest particle over `seconds` of fan time, px/s.
+float fastest_over(Table& tb, double seconds) {
+  float v = 0;
+  for (std::int64_t end = tb.t + static_cast<std::int64_t>(seconds * 1e6); tb.t < end;) {
+    tb.fan.advance_to(tb.t += kStep);
+    for (int i = 0; i < tb.fan.world().particle_count(); ++i) v = std::max(v, glm::length(tb.fan.world().velocity(i)));
+  }
+  return v;
+}
+}  // namespace
+
+// bench-soak --seed 6: a visitor closed the fan while it stood in the grid,
+// then left the grid. The blades flew home to their open places and landed
+// in a closed fan, whose spacing holds neighbours within half a degree: the
+// rigid ordering swung 150 degrees of fan shut in one sweep, and every
+// particle flew at the engine's speed cap. They now fly to the closed stack.
+TEST_CASE("a fan closed in the grid comes home closed, and nothing flies apart", "[fan]") {
+  Table tb;
+  tb.run(1);
+  REQUIRE(tb.fan.set_grid(true, tb.t));
+  tb.run(2);
+  tb.fan.tap({Part::Kind::cover}, tb.t);  // close, in the grid
+  tb.run(2);
+  REQUIRE(tb.fan.open() == 0);
+  REQUIRE(tb.fan.set_grid(false, tb.t));
+  CHECK(fastest_over(tb, 3) < 12000);  // a plain flight home peaks at ~8 200 px/s; this one hit the 20 000 cap
+  for (int i = 0; i < tb.fan.blade_count(); ++i) CHECK(std::fabs(to_deg(tb.rel(i))) < 2);
+}
+
+// bench-soak --seed 6 too: a category bloomed in the grid, then the grid
+// left. Its sub-blades were flown to their folded places while their slots
+// held them bloomed; the flights' deadline won at the end, 150 px a sweep.
+TEST_CASE("a family bloomed in the grid comes home bloomed on its blade, and nothing flies apart", "[fan]") {
+  Table tb;
+  tb.run(1);
+  REQUIRE(tb.fan.set_grid(true, tb.t));
+  tb.run(2);
+  tb.fan.tap({Part::Kind::blade, 6}, tb.t);  // bloom, in the grid
+  tb.run(2);
+  REQUIRE(tb.fan.expanded(6));
+  REQUIRE(tb.fan.set_grid(false, tb.t));
+  CHECK(fastest_over(tb, 3) < 12000);  // 12 800 px/s before
+  CHECK(tb.fan.attached(6));
+  CHECK(to_deg(wrapped_difference(tb.fan.angle({Part::Kind::sub_blade, 6, 7}), tb.fan.angle({Part::Kind::blade, 6}))) > 100);
+}
