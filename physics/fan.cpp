@@ -185,7 +185,7 @@ void Fan::declare_subs(int i) {
     AngleRange slot = range(q, q + 1, 0, 0, b.bloom, bloomed, bloomed);
     slot.r0 = b.pivot, slot.r1 = b.tip;
     b.sub_slot.push_back(world_.add(slot, spread, rule(Rule::family, i, true)));
-    const float at[2] = {sub_hinge(), sub_hinge() + P.sub_length / P.blade_length};  // along the blade
+    const std::array<float, 2> at = folded_at();
     for (int k = 0; k < 2; ++k)  // folded, the family lies on the blade (see carried())
       b.sub_rider.push_back(world_.add_rider(q + k, b.pivot, b.tip, {at[k], 0}, rule(Rule::carried, i)));
   }

@@ -162,6 +162,7 @@ class Fan {
   int rule(Rule r, int blade = -1, bool of_family = false);
   int add_blade_body(glm::vec2 pivot, float angle, float length, float inverse_mass);
   float sub_hinge() const;
+  std::array<float, 2> folded_at() const;  // a folded sub-blade's ends, as shares of its blade from the ring
   bool seated(int b) const { return world_.enabled(blades_[b].hinge); }
   bool spacing() const;
   void relink();

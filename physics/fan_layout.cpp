@@ -22,6 +22,10 @@ float Fan::sub_hinge() const {
   return std::clamp(params_.sub_hinge, 0.0f, std::max(flush, 0.0f));
 }
 
+std::array<float, 2> Fan::folded_at() const {
+  return {sub_hinge(), sub_hinge() + params_.sub_length / params_.blade_length};
+}
+
 std::array<int, 2> Fan::particles(Part part) const {
   const int n = blade_count();
   if (part.kind == Part::Kind::cover) return {ring_, cover_tip_};
@@ -197,7 +201,7 @@ FanSnapshot Fan::snapshot() const {
 // the fan about at the speed cap (bench-soak --seed 6).
 void Fan::capture_grid_rel(float cover) {
   const int n = blade_count();
-  const float gap = params_.min_deg * kPi / 180;
+  const float gap = rad(params_.min_deg);
   auto rel = [&](int i) {
     const float a = wrapped_difference(angle({Part::Kind::blade, i}), cover);
     return a < 0 ? a + kTwoPi : a;

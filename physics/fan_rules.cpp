@@ -1,6 +1,7 @@
 // Fan: the conditions of the constraint table, and the links between
 // neighbours that attach and detach change (who follows whom, what is kept).
 #include <algorithm>
+#include <array>
 #include <utility>
 #include <vector>
 
@@ -86,8 +87,7 @@ bool Fan::holds(Rule r, int i) const {
 // degrees past its slot; carried, 1.1).
 bool Fan::carried(int i) const {
   const Blade& b = blades_[i];
-  if (b.sub_rider.empty() || held_family(i) || spacing()) return false;
-  if (world_.get<ScalarGoal>(b.bloom_goal).goal > 0.5f || world_.scalar(b.bloom) > 0) return false;
+  if (b.sub_rider.empty() || held_family(i) || spacing() || expanded(i) || world_.scalar(b.bloom) > 0) return false;
   return world_.riding(b.sub_rider[0]) || stacked(i);
 }
 
@@ -100,7 +100,7 @@ bool Fan::stacked(int i) const {
   const Blade& b = blades_[i];
   if (!world_.asleep(b.pivot) || !world_.asleep(b.tip)) return false;
   const glm::vec2 a = world_.x(b.pivot), e = world_.x(b.tip) - a;
-  const float at[2] = {sub_hinge(), sub_hinge() + params_.sub_length / params_.blade_length};
+  const std::array<float, 2> at = folded_at();
   for (int sb : b.sub_body) {
     const int q = world_.body(sb).first;
     for (int k = 0; k < 2; ++k) {

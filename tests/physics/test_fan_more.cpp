@@ -189,3 +189,26 @@ TEST_CASE("a family bloomed in the grid comes home bloomed on its blade, and not
   CHECK(tb.fan.attached(6));
   CHECK(to_deg(wrapped_difference(tb.fan.angle({Part::Kind::sub_blade, 6, 7}), tb.fan.angle({Part::Kind::blade, 6}))) > 100);
 }
+
+// A blade torn off and left lying has no angle in the fan: leaving the grid
+// flew it home to whatever its last capture said (at first, the cover's own
+// angle), behind its neighbours, where the rigid ordering swung it back in
+// one sweep. It now comes home between its attached neighbours.
+TEST_CASE("a blade torn off before the grid comes home between its neighbours, and nothing flies apart", "[fan]") {
+  Table tb;
+  tb.run(1);
+  REQUIRE(tb.fan.finger_begin(9, {Part::Kind::cover}, tb.on({Part::Kind::cover}, 0.5f), tb.t));
+  const glm::vec2 g = tb.on({Part::Kind::blade, 6}, 0.9f), out = glm::normalize(g - tb.ring());
+  REQUIRE(tb.fan.finger_begin(1, {Part::Kind::blade, 6}, g, tb.t));
+  for (int k = 1; k <= 60; ++k) tb.fan.finger_move(1, g + 8.0f * static_cast<float>(k) * out, tb.t += kStep);
+  tb.fan.finger_end(9, tb.on({Part::Kind::cover}, 0.5f), {0, 0}, tb.t);
+  tb.fan.finger_end(1, g + 480.0f * out, {0, 0}, tb.t += kStep);
+  tb.run(2);
+  REQUIRE_FALSE(tb.fan.attached(6));
+  REQUIRE(tb.fan.set_grid(true, tb.t));
+  tb.run(2);
+  REQUIRE(tb.fan.set_grid(false, tb.t));
+  CHECK(fastest_over(tb, 3) < 12000);
+  CHECK(tb.fan.attached(6));
+  for (int i = 0; i < tb.fan.blade_count(); ++i) CHECK(tb.rel(i) > 0);  // in order from the cover round
+}

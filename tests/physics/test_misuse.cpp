@@ -79,3 +79,18 @@ TEST_CASE("a valid record is accepted and is not reported", "[world][misuse]") {
   CHECK(s.w.valid(id));
   CHECK(s.w.get<PointGoal>(id).goal == glm::vec2{5, 5});
 }
+
+TEST_CASE("a rider that is out of range, pinned, its own frame or riding twice is reported at once", "[world][misuse]") {
+  auto cond = [](World& w) { return w.add_condition([](const World&) { return true; }); };
+  CHECK(loud([&] { Scene s; s.w.add_rider(7, 0, 1, {0.5f, 0}, cond(s.w)); }));
+  CHECK(loud([&] { Scene s; s.w.add_rider(0, 0, 1, {0.5f, 0}, cond(s.w)); }));
+  CHECK(loud([&] { Scene s; const int p = s.w.add_particle({5, 5}, 0); s.w.add_rider(p, 0, 1, {0.5f, 0}, cond(s.w)); }));
+  CHECK(loud([&] {
+    Scene s;
+    const int p = s.w.add_particle({5, 5}, 1), c = cond(s.w);
+    s.w.add_rider(p, 0, 1, {0.5f, 0}, c);
+    s.w.add_rider(p, 0, 1, {0.2f, 0}, c);
+  }));
+  CHECK(loud([] { Scene s; s.w.add_rider(s.w.add_particle({5, 5}, 1), 0, 1, {0.5f, 0}, 3); }));  // no such condition
+  CHECK_FALSE(loud([&] { Scene s; s.w.add_rider(s.w.add_particle({5, 5}, 1), 0, 1, {0.5f, 0}, cond(s.w)); s.w.step(); }));
+}
