@@ -73,6 +73,7 @@ bool Fan::holds(Rule r, int i) const {
     case Rule::pinned: return cover_fingers() == 0;
     case Rule::sub_hinged: return true;
     case Rule::carried: return carried(i);
+    case Rule::trailing: return spacing() && !held_family(i) && !expanded(i) && world_.scalar(blades_[i].bloom) < 1e-3f;
   }
   return false;
 }

@@ -1,5 +1,6 @@
 // bench-replay: the whole pipeline on the bundled tour recording.
 //   realtime_x_headless     simulated seconds per wall second, no drawing
+//                           (the fastest of five; _first: the first of them)
 //   realtime_x_render_1080p the same, drawing every 1/60 s frame at 1920x1080
 //   frame_us_p50 / p99      from a frame's arrival to its picture being ready
 //                           (recognise, bind, step, draw), per input frame
@@ -128,7 +129,11 @@ int main(int argc, char** argv) {
   const std::vector<TouchFrame> frames = decode_all(rec.device, rec.events);
   const double span_s = static_cast<double>(rec.events.back().t_us - rec.events.front().t_us) / 1e6;
 
-  const double headless_s = replay(rec, frames, nullptr, nullptr);
+  // Headless: the fastest of five replays, as bench-physics keeps the fastest
+  // run (the first also pays for cold caches and the allocator's first pages).
+  const double first_s = replay(rec, frames, nullptr, nullptr);
+  double headless_s = first_s;
+  for (int k = 1; k < 5; ++k) headless_s = std::min(headless_s, replay(rec, frames, nullptr, nullptr));
   RendererOptions ro;
   ro.width = 1920;
   ro.height = 1080;
@@ -149,10 +154,12 @@ int main(int argc, char** argv) {
   const double idle = idle_cpu_percent(10);
   std::printf(
       "{\"recording\":\"%s\",\"span_s\":%.2f,\"input_frames\":%zu,\"realtime_x_headless\":%.1f,"
+      "\"realtime_x_headless_first\":%.1f,"
       "\"realtime_x_render_1080p\":%.2f,\"frame_us_p50\":%.0f,\"frame_us_p99\":%.0f,\"peak_rss_kb\":%ld,"
       "\"idle_cpu_percent\":%.2f,\"present_latency_ms_p50\":%.2f,\"present_latency_ms_p99\":%.2f,"
       "\"present_renderer\":\"%s\"}\n",
-      path.substr(path.rfind('/') + 1).c_str(), span_s, frames.size(), span_s / headless_s, span_s / render_s,
+      path.substr(path.rfind('/') + 1).c_str(), span_s, frames.size(), span_s / headless_s, span_s / first_s,
+      span_s / render_s,
       percentile(frame_us, 0.5), percentile(frame_us, 0.99), ru.ru_maxrss, idle, latency.p50(), latency.p99(),
       gpu ? backend_name(gpu->backend()) : "none");
 }
