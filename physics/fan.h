@@ -144,6 +144,8 @@ class Fan {
     std::vector<Flight> sub_flight;  // folded along, so they bring no swing of their own
     bool was_seated = true, docking = false, strayed = false;  // strayed: taken away since torn off
     float grid_rel = 0;  // angle from the cover before the grid (undo)
+    mutable bool carried = false;  // carried_now's: carried() at condition reading carried_reading
+    mutable std::uint64_t carried_reading = ~0ull;
     int bloomed_at = 0;  // the count of blooms when it last bloomed: the latest is drawn on top
     std::vector<int> sub_body;
     std::vector<ConstraintId> sub_order;  // each sub-blade's ordering pair (min, max gap), in order
@@ -167,7 +169,9 @@ class Fan {
   int add_blade_body(glm::vec2 pivot, float angle, float length, float inverse_mass, ConstraintId* rod = nullptr);
   float sub_hinge() const;
   std::array<float, 2> folded_at() const;  // a folded sub-blade's ends, as shares of its blade from the ring
-  bool seated(int b) const { return world_.enabled(blades_[b].hinge); }
+  bool trailing(int i) const;
+  bool carried_now(int i) const;
+  bool seated(int b) const { return world_.get<Hinge>(blades_[b].hinge).head.enabled; }
   bool spacing() const;
   void relink();
   void weigh_held();

@@ -72,10 +72,18 @@ bool Fan::holds(Rule r, int i) const {
     case Rule::anchored: return cover_fingers() == 0 && reorient_ < 0;
     case Rule::pinned: return cover_fingers() == 0;
     case Rule::sub_hinged: return true;
-    case Rule::carried: return carried(i);
-    case Rule::trailing: return spacing() && !held_family(i) && !expanded(i) && world_.scalar(blades_[i].bloom) < 1e-3f;
+    case Rule::carried: return carried_now(i);
+    case Rule::trailing: return trailing(i);
   }
   return false;
+}
+
+// A folded family while the fan opens or closes: it trails its blade, solved
+// in the last sweeps only (lighten_family). (With its sub-blades' orderings
+// off as well, as if they swung as one, a tap-open took 1.34 s to rest: they
+// fan out as they trail.)
+bool Fan::trailing(int i) const {
+  return spacing() && !held_family(i) && !expanded(i) && world_.scalar(blades_[i].bloom) < 1e-3f;
 }
 
 // A folded family lies flat on its blade: once both are asleep there, its
@@ -118,8 +126,15 @@ int Fan::rule(Rule r, int i, bool of_family) {
   const auto [at, added] = rules_.try_emplace({r, i, of_family}, -1);
   if (added)
     at->second =
-        world_.add_condition([this, r, i, of_family](const World&) { return holds(r, i) && !(of_family && carried(i)); });
+        world_.add_condition([this, r, i, of_family](const World&) { return holds(r, i) && !(of_family && carried_now(i)); });
   return at->second;
+}
+
+// carried(i) for the conditions being read: the family's four rules each ask.
+bool Fan::carried_now(int i) const {
+  const Blade& b = blades_[static_cast<std::size_t>(i)];
+  if (b.carried_reading != world_.readings()) b.carried = carried(i), b.carried_reading = world_.readings();
+  return b.carried;
 }
 
 // Ordering links each attached blade to the previous attached one (the

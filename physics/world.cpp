@@ -281,7 +281,9 @@ void World::lighten(ConstraintId id, int condition) {
     if (once_per_substep<C>()) misuse("World::lighten: a kind solved once a substep: ", C::kName);
     v[static_cast<std::size_t>(id.index)].head.light = static_cast<std::int16_t>(condition);
   });
-  lightened_ = active_dirty_ = true;
+  const auto c = static_cast<std::int16_t>(condition);
+  if (std::find(light_conds_.begin(), light_conds_.end(), c) == light_conds_.end()) light_conds_.push_back(c);
+  active_dirty_ = true;
 }
 
 int World::constraint_count() const {

@@ -125,6 +125,9 @@ class World {
   // that changes.
   int add_condition(std::function<bool(const World&)> predicate);
   void conditions_changed() { conds_stale_ = true; }  // re-read them before the next step
+  // How many times the conditions have been read: predicates that share a
+  // costly fact may keep it for one reading (nothing changes during one).
+  std::uint64_t readings() const { return readings_; }
 
   // --- riders: particles carried rigidly by two others (world_ride.cpp) ---
   // While `condition` holds, free particle p is not simulated: after each
@@ -264,6 +267,7 @@ class World {
   std::vector<std::function<bool(const World&)>> conds_;
   std::vector<std::uint8_t> cond_val_, cond_flip_;  // value; changed at the last reading
   bool conds_stale_ = true;  // something a condition may read changed since they were read
+  std::uint64_t readings_ = 0;
   std::vector<Stiffness> stiff_;
   std::vector<StiffnessCoeffs> coeffs_;
   Kinds::Stores stores_;
@@ -276,7 +280,8 @@ class World {
   // node falls asleep or wakes (per record counts of its free nodes awake and
   // asleep make that a pass over bytes, not over the records' links).
   std::array<Schedule, 2> sched_;
-  bool lightened_ = false;  // some record has a light condition
+  std::vector<std::int16_t> light_conds_;  // the light conditions, each once
+  bool light_on_ = false;                  // one of them holds: the light lists are in use
   bool active_dirty_ = true, sleep_changed_ = true;
   std::vector<std::int32_t> rec_awake_, rec_asleep_;  // per record (kind_base_ + index)
   std::vector<std::uint8_t> rec_dormant_;             // awake 0, asleep > 0: not solved

@@ -166,9 +166,10 @@ void World::emit_by_level(Schedule& sc, std::int32_t levels) {
 // keeps its order's meaning.
 void World::build_active() {
   if (active_dirty_) build_listed();
+  light_on_ = std::any_of(light_conds_.begin(), light_conds_.end(), [&](std::int16_t c) { return cond_val_[c] != 0; });
   for (int d = 0; d < (config_.symmetric ? 2 : 1); ++d) {
     filter_dormant(sched_[static_cast<std::size_t>(d)]);
-    if (lightened_) filter_light(sched_[static_cast<std::size_t>(d)]);
+    if (light_on_) filter_light(sched_[static_cast<std::size_t>(d)]);
   }
   sleep_changed_ = false;
 }

@@ -55,6 +55,7 @@ void World::rides_off() {
 // whose idle steps were skipped would part). Put to sleep; placed once the
 // frame moves.
 void World::rides_on() {
+  ++readings_;
   for (const std::int16_t c : ride_conds_) cond_val_[static_cast<std::size_t>(c)] = conds_[static_cast<std::size_t>(c)](*this) ? 1 : 0;
   for (Rider& r : riders_) {
     if (r.on || !cond_val_[static_cast<std::size_t>(r.condition)]) continue;

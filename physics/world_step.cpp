@@ -38,6 +38,7 @@ void World::after_edits() {
 }
 
 bool World::evaluate_conditions() {
+  ++readings_;
   bool changed = false;
   for (std::size_t c = 0; c < conds_.size(); ++c) {
     const std::uint8_t v = conds_[c](*this) ? 1 : 0;
@@ -162,7 +163,7 @@ void World::solve(std::int64_t n, int sweep, bool odd) {
   const Schedule& sc = sched_[config_.symmetric && odd ? 1 : 0];
   // Lightened records sit out the sweeps before the last light_iterations
   // (their multipliers are still reset on the first).
-  const bool light = lightened_ && config_.iterations - sweep > config_.light_iterations;
+  const bool light = light_on_ && config_.iterations - sweep > config_.light_iterations;
   if (first && light)
     for (const Batch& b : sc.active_batches)
       for_kind(b.kind, [&](auto& v) {
