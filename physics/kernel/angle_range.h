@@ -18,6 +18,17 @@ namespace fandeck {
 
 // How much of an ordering push a held segment's tip takes (super strength).
 constexpr float kHeldShare = 0.02f;
+// The most an ordering corrects in one projection (radians, 4 degrees), as
+// Box2D caps a contact's push-out speed and PhysX a depenetration velocity:
+// one crossed further (switched on far from satisfied, as a closed fan's
+// spacing meeting blades a visitor left apart, or pushed through by a
+// crowd's grips) closes in over a few sweeps instead of turning the whole
+// correction into velocity at once, which threw the fan about at the
+// engine's speed cap. bench-soak, seeds 1-40: visits left moving a minute
+// later 182 -> 67 (3 degrees: 74, but a strong re-orient then overshot 0.52
+// degrees; 4: 0.34; uncapped: 0.21). Capped only on the substep a record
+// came on, it did nothing (194).
+constexpr float kShockStep = 0.07f;
 
 struct AngleRange {
   static constexpr const char* kName = "AngleRange";
@@ -178,6 +189,7 @@ inline void project(AngleRange& c, const Solve& s) {
     }
     if (c.scalar >= 0) dC += gs * (s.s[c.scalar] - s.sp[c.scalar]);
   }
+  if (c.shock) C = std::clamp(C, -kShockStep, kShockStep);
   float dl = row(k, C, W, c.head.lambda, dC);
   if (ws > 0) {
     float& sv = s.s[c.scalar];

@@ -306,3 +306,22 @@ TEST_CASE("resting particles sleep, and wake the moment anything pushes them", "
   w.step();
   CHECK(glm::length(w.x(bl[3].tip)) == Approx(100).margin(0.5));
 }
+
+TEST_CASE("an ordering crossed by 30 degrees pushes apart at most 4 degrees a sweep, not at once", "[world]") {
+  WorldConfig c;
+  c.sleep = false;
+  World w(c);  // 4 sweeps a step
+  const test::Blade a = add_blade(w, {0, 0}, 0, 100, 0, 1), b = add_blade(w, {0, 0}, deg(-20), 100, 0, 1);
+  // b must lie at least 10 degrees past a: it is 30 short, as a record
+  // switched on far from satisfied finds it.
+  w.add(AngleRange{.p = b.pivot, .q = b.tip, .r0 = a.pivot, .r1 = a.tip, .lo = deg(10), .hi = deg(180), .shock = true});
+  auto gap = [&] { return wrapped_difference(blade_angle(w, b), blade_angle(w, a)); };
+  w.step();
+  // Four sweeps of at most 4 degrees: the gap opens by 16 at most (shared
+  // between the two: each blade turns at most 16).
+  CHECK(gap() <= deg(-20 + 16.1f));
+  CHECK(gap() > deg(-20 + 8));  // it does push
+  CHECK(std::fabs(wrapped_difference(blade_angle(w, a), 0)) <= deg(16.1f));
+  for (int i = 0; i < 10; ++i) w.step();
+  CHECK(gap() >= deg(9.9f));  // and closes in within a few steps
+}
