@@ -42,6 +42,7 @@ struct AngleRange {
   // whole chain of ordered blades in one sweep instead of fading by half per
   // link; alternate sweeps (odd iterations) carry pushes the other way.
   // Sides of very different mass (over 4x) are weighted by mass as usual.
+  // A shock record corrects at most kShockStep a projection.
   bool shock = false;
   // p and r0 sit on hinges: turn the segments about them (move q and r1 only),
   // rather than waste half of each correction on a pivot the hinge pulls back.
