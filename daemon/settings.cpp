@@ -1,5 +1,7 @@
 #include "daemon/settings.h"
 
+#include <algorithm>
+
 namespace fandeck {
 
 FanLayout layout_of(const FanSettings& f) {
@@ -48,6 +50,9 @@ TableOptions table_options(const Config& c, int output_width, int output_height)
   p.open_deg = static_cast<float>(f.open_spacing_deg);
   p.world.step_hz = f.steps_per_second;
   p.world.iterations = f.relaxation_iterations;
+  // Folded families keep their share of the sweeps (half, by default).
+  const WorldConfig w0 = FanParams{}.world;
+  p.world.light_iterations = std::max(1, w0.light_iterations * f.relaxation_iterations / w0.iterations);
   p.damping_per_s = static_cast<float>(f.damping);
   p.magic = f.magic;
   return t;

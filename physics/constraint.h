@@ -33,6 +33,7 @@ struct ConstraintHead {
   std::uint16_t stiffness = 0;   // index into World's stiffness table
   std::int16_t condition = -1;   // World condition index; -1 = always
   bool enabled = true;
+  std::int16_t light = -1;       // while this condition holds, solved in fewer sweeps (World::lighten)
   float lambda = 0;              // XPBD multiplier (x row), reset each substep
   float lambda_y = 0;            // second row for 2-D goals
 };

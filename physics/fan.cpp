@@ -73,7 +73,7 @@ Fan::Fan(Catalogue catalogue, FanParams params)
     b.bloom = world_.add_scalar(0, 1, 0, 1);
     const glm::vec2 hinge = P.ring + sub_hinge() * P.blade_length * unit_at(a);
     for (std::size_t j = 0; j < cat_.categories[i].subs.size(); ++j)
-      b.sub_body.push_back(add_blade_body(hinge, a, P.sub_length, P.sub_inverse_mass));
+      b.sub_body.push_back(add_blade_body(hinge, a, P.sub_length, P.sub_inverse_mass, &b.sub_rod.emplace_back()));
   }
   declare();
   place_cells();
@@ -130,6 +130,7 @@ void Fan::declare() {
       b.sub_order.push_back(world_.add(hi, Stiffness::rigid(), rule(Rule::blooming, i, true)));
       r0 = q, further = 0;
     }
+    lighten_family(i);
   }
   // No blade comes round to the cover from behind: from the cover, each keeps
   // room for the blades after it (relink sets how much).
@@ -180,7 +181,8 @@ void Fan::declare_subs(int i) {
   const Stiffness spread = Stiffness::spring(P.spread_hz, P.spread_zeta);
   for (std::size_t j = 0; j < b.sub_body.size(); ++j) {
     const int q = world_.body(b.sub_body[j]).first;
-    world_.add(Pivot{.p = q, .a = b.pivot, .b = b.tip, .t = sub_hinge()}, Stiffness::rigid(), rule(Rule::sub_hinged, i, true));
+    b.sub_pin.push_back(world_.add(Pivot{.p = q, .a = b.pivot, .b = b.tip, .t = sub_hinge()}, Stiffness::rigid(),
+                                   rule(Rule::sub_hinged, i, true)));
     const float bloomed = rad(P.sub_first_deg + P.sub_open_deg * static_cast<float>(j));
     AngleRange slot = range(q, q + 1, 0, 0, b.bloom, bloomed, bloomed);
     slot.r0 = b.pivot, slot.r1 = b.tip;
@@ -191,12 +193,26 @@ void Fan::declare_subs(int i) {
   }
 }
 
-int Fan::add_blade_body(glm::vec2 pivot, float angle, float length, float inverse_mass) {
+// While the fan opens or closes, a folded family is solved in the last
+// light_iterations of the sweeps (FanParams::world): it trails its blade, which is its give
+// (the flutter), and each of its records still has the last word on its own
+// links (no hinge is left open). Its eight chained rods were two thirds of
+// such a substep.
+void Fan::lighten_family(int i) {
+  const Blade& b = blades_[i];
+  const int trailing = rule(Rule::trailing, i);
+  for (std::size_t j = 0; j < b.sub_body.size(); ++j)
+    for (ConstraintId id : {b.sub_rod[j], b.sub_pin[j], b.sub_slot[j], b.sub_order[2 * j], b.sub_order[2 * j + 1]})
+      world_.lighten(id, trailing);
+}
+
+int Fan::add_blade_body(glm::vec2 pivot, float angle, float length, float inverse_mass, ConstraintId* rod) {
   const glm::vec2 xs[2] = {pivot, pivot + length * unit_at(angle)};
   const float ws[2] = {inverse_mass, inverse_mass};
   const int b = world_.add_body(xs, ws);
   const int p = world_.body(b).first;
-  world_.add(Distance{.a = p, .b = p + 1, .rest = length});
+  const ConstraintId id = world_.add(Distance{.a = p, .b = p + 1, .rest = length});
+  if (rod) *rod = id;
   return b;
 }
 

@@ -73,8 +73,10 @@ struct FanParams {
   float edge_hz = 8;             // the screen's edge pushes loose blades back in
   float grid_s = 0.6f, grid_gap = 16;  // grid flights: most of the way in grid_s; px between cells
   bool magic = true;             // false = scene 0: natural constraints only
-  // 120 Hz, 8 iterations; rest below 2 px/s (a creep nobody sees) so an idle fan sleeps.
-  WorldConfig world{.iterations = 8, .sleep_speed = 2};
+  // 120 Hz, 8 iterations (a folded family gets the last 4 while the fan opens
+  // or closes: Fan::lighten_family); rest below 2 px/s (a creep nobody sees)
+  // so an idle fan sleeps.
+  WorldConfig world{.iterations = 8, .light_iterations = 4, .sleep_speed = 2};
   friend bool operator==(const FanParams&, const FanParams&) = default;
 };
 
@@ -133,7 +135,7 @@ class Fan {
   // rule(r, i, true) is rule r and not carried(i).
   enum class Rule : std::uint8_t {
     ordered, spacing, grouped, pinned, locked, turning, loose, grid, blooming, family, anchored,
-    sub_ordered, sub_hinged, carried
+    sub_ordered, sub_hinged, carried, trailing
   };
   struct Blade {
     int body = -1, pivot = -1, tip = -1, bloom = -1;  // bloom: scalar
@@ -147,6 +149,7 @@ class Fan {
     int bloomed_at = 0;  // the count of blooms when it last bloomed: the latest is drawn on top
     std::vector<int> sub_body;
     std::vector<ConstraintId> sub_order;  // each sub-blade's ordering pair (min, max gap), in order
+    std::vector<ConstraintId> sub_rod, sub_pin;  // each sub-blade's rod and hinge on its blade
     std::vector<ConstraintId> sub_hold;   // the grid's pull on each sub-blade's particles, pairs in order
     std::vector<ConstraintId> sub_slot;   // each sub-blade's place on the blade, times the bloom
     std::vector<int> sub_rider;           // each sub-blade's two particles, riders on the blade
@@ -162,9 +165,11 @@ class Fan {
   void declare_grid(int i, Stiffness grid);
   bool holds(Rule r, int blade) const;
   int rule(Rule r, int blade = -1, bool of_family = false);
-  int add_blade_body(glm::vec2 pivot, float angle, float length, float inverse_mass);
+  void lighten_family(int i);
+  int add_blade_body(glm::vec2 pivot, float angle, float length, float inverse_mass, ConstraintId* rod = nullptr);
   float sub_hinge() const;
   std::array<float, 2> folded_at() const;  // a folded sub-blade's ends, as shares of its blade from the ring
+  bool trailing(int i) const;
   bool carried_now(int i) const;
   bool seated(int b) const { return world_.get<Hinge>(blades_[b].hinge).head.enabled; }
   bool spacing() const;

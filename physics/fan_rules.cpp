@@ -73,8 +73,21 @@ bool Fan::holds(Rule r, int i) const {
     case Rule::pinned: return cover_fingers() == 0;
     case Rule::sub_hinged: return true;
     case Rule::carried: return carried_now(i);
+    case Rule::trailing: return trailing(i);
   }
   return false;
+}
+
+// A folded family while the fan opens or closes: it trails its blade, solved
+// in the last sweeps only (lighten_family). (With its sub-blades' orderings
+// off as well, as if they swung as one, a tap-open took 1.34 s to rest: they
+// fan out as they trail.) Not while a hand turns the cover: blades whose
+// families sit out the first sweeps weigh less there, so the cover's maximum
+// gap swung them along instead of opening the fan (a quick turn of a closed
+// fan's cover left it half open, at twice the kinetic energy).
+bool Fan::trailing(int i) const {
+  return spacing() && cover_fingers() == 0 && !held_family(i) && !expanded(i) &&
+         world_.scalar(blades_[i].bloom) < 1e-3f;
 }
 
 // A folded family lies flat on its blade: once both are asleep there, its

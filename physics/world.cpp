@@ -43,6 +43,7 @@ void World::configure(const WorldConfig& c) {
   if (!finite(config_.limit) || config_.limit <= 0) config_.limit = 1e6f;
   if (!finite(config_.slop) || config_.slop < 0) config_.slop = 0;
   config_.max_catch_up_steps = std::max<std::int64_t>(config_.max_catch_up_steps, 1);
+  config_.light_iterations = std::clamp(config_.light_iterations, 1, config_.iterations);
   if (!finite(config_.sleep_speed) || config_.sleep_speed < 0) config_.sleep_speed = 0;
   if (!finite(config_.scalar_rest) || config_.scalar_rest < 0) config_.scalar_rest = 0;
   if (!finite(config_.sleep_time) || config_.sleep_time < 0) config_.sleep_time = 0;
@@ -270,6 +271,19 @@ void World::set_stiffness(ConstraintId id, Stiffness s) {
     c.head.stiffness = k;
     wake_links(c);
   });
+}
+
+void World::lighten(ConstraintId id, int condition) {
+  if (!valid(id)) misuse("World::lighten: no such constraint");
+  if (condition < 0 || condition >= static_cast<int>(conds_.size())) misuse("World::lighten: no such condition");
+  for_kind(id.kind, [&](auto& v) {
+    using C = typename std::decay_t<decltype(v)>::value_type;
+    if (once_per_substep<C>()) misuse("World::lighten: a kind solved once a substep: ", C::kName);
+    v[static_cast<std::size_t>(id.index)].head.light = static_cast<std::int16_t>(condition);
+  });
+  const auto c = static_cast<std::int16_t>(condition);
+  if (std::find(light_conds_.begin(), light_conds_.end(), c) == light_conds_.end()) light_conds_.push_back(c);
+  active_dirty_ = true;
 }
 
 int World::constraint_count() const {

@@ -56,6 +56,7 @@ struct WorldConfig {
   int step_hz = 120;           // fixed steps per second
   int substeps = 1;            // substeps per step
   int iterations = 4;          // relaxation sweeps per substep
+  int light_iterations = 4;    // of them, those that solve lightened records (see lighten)
   float damping_per_s = 0;     // velocity decays by e^(-damping t)
   glm::vec2 gravity{0, 0};     // px/s^2
   float max_speed = 20000;     // px/s; faster particles are slowed to this
@@ -124,8 +125,8 @@ class World {
   // that changes.
   int add_condition(std::function<bool(const World&)> predicate);
   void conditions_changed() { conds_stale_ = true; }  // re-read them before the next step
-  // How many times conditions have been read: predicates that share a costly
-  // fact may keep it for one reading (nothing in the world changes during one).
+  // How many times the conditions have been read: predicates that share a
+  // costly fact may keep it for one reading (nothing changes during one).
   std::uint64_t readings() const { return readings_; }
 
   // --- riders: particles carried rigidly by two others (world_ride.cpp) ---
@@ -154,6 +155,11 @@ class World {
   void enable(ConstraintId id, bool on);
   bool enabled(ConstraintId id) const;
   void set_stiffness(ConstraintId id, Stiffness s);
+  // While `condition` holds, the record is solved in the last
+  // WorldConfig::light_iterations sweeps of a substep only: a part that may
+  // lag (a folded family while its fan opens) costs less, and still has the
+  // last word on its own links.
+  void lighten(ConstraintId id, int condition);
   int constraint_count() const;
 
   // --- magic over time ---
@@ -196,9 +202,10 @@ class World {
   // One sweep direction's solve order (see world_order.cpp): `listed` holds
   // every enabled record whose condition holds, by level; `active` is it less
   // the dormant records.
+  // `light`: `active` less the lightened records whose condition holds.
   struct Schedule {
-    std::vector<std::int32_t> listed, active;
-    std::vector<Batch> listed_batches, active_batches;
+    std::vector<std::int32_t> listed, active, light;
+    std::vector<Batch> listed_batches, active_batches, light_batches;
   };
   struct Leveled { std::int32_t level; ConstraintKind kind; std::int32_t index; };
   struct Morph { ConstraintId id; float from, to; std::int64_t k0, k1; };
@@ -240,12 +247,13 @@ class World {
   void advance_morphs(std::int64_t n);
   void integrate(float h);
   void sanitize(float h);
-  void solve(std::int64_t n, bool first, bool odd);
+  void solve(std::int64_t n, int sweep, bool odd);
   void build_listed();
   void list_schedule(Schedule& sc, bool backward, const Extent& e);
   void emit_by_level(Schedule& sc, std::int32_t levels);
   void build_active();
   void filter_dormant(Schedule& sc);
+  void filter_light(Schedule& sc);
   void count_sleep(std::size_t node, int d_awake, int d_asleep);
   void count_all_sleep();
   template <class C>
@@ -272,6 +280,8 @@ class World {
   // node falls asleep or wakes (per record counts of its free nodes awake and
   // asleep make that a pass over bytes, not over the records' links).
   std::array<Schedule, 2> sched_;
+  std::vector<std::int16_t> light_conds_;  // the light conditions, each once
+  bool light_on_ = false;                  // one of them holds: the light lists are in use
   bool active_dirty_ = true, sleep_changed_ = true;
   std::vector<std::int32_t> rec_awake_, rec_asleep_;  // per record (kind_base_ + index)
   std::vector<std::uint8_t> rec_dormant_;             // awake 0, asleep > 0: not solved

@@ -166,9 +166,33 @@ void World::emit_by_level(Schedule& sc, std::int32_t levels) {
 // keeps its order's meaning.
 void World::build_active() {
   if (active_dirty_) build_listed();
-  filter_dormant(sched_[0]);
-  if (config_.symmetric) filter_dormant(sched_[1]);
+  light_on_ = std::any_of(light_conds_.begin(), light_conds_.end(), [&](std::int16_t c) { return cond_val_[c] != 0; });
+  for (int d = 0; d < (config_.symmetric ? 2 : 1); ++d) {
+    filter_dormant(sched_[static_cast<std::size_t>(d)]);
+    if (light_on_) filter_light(sched_[static_cast<std::size_t>(d)]);
+  }
   sleep_changed_ = false;
+}
+
+// The early sweeps' list: the active one less the lightened records whose
+// condition holds (conditions, like sleep, change only between substeps).
+void World::filter_light(Schedule& sc) {
+  sc.light.clear();
+  sc.light_batches.clear();
+  for (const Batch& b : sc.active_batches) {
+    const auto begin = static_cast<std::int32_t>(sc.light.size());
+    for_kind(b.kind, [&](auto& v) {
+      for (std::int32_t k = b.begin; k < b.end; ++k) {
+        const std::int32_t i = sc.active[static_cast<std::size_t>(k)];
+        const std::int16_t l = v[static_cast<std::size_t>(i)].head.light;
+        if (l < 0 || !cond_val_[static_cast<std::size_t>(l)]) sc.light.push_back(i);
+      }
+    });
+    const auto end = static_cast<std::int32_t>(sc.light.size());
+    if (end == begin) continue;
+    if (!sc.light_batches.empty() && sc.light_batches.back().kind == b.kind) sc.light_batches.back().end = end;
+    else sc.light_batches.push_back({b.kind, begin, end});
+  }
 }
 
 void World::filter_dormant(Schedule& sc) {

@@ -147,21 +147,33 @@ void World::substep_once(std::int64_t n) {
   // Sweep parity runs on across substeps, so one sweep per substep still
   // alternates direction.
   const std::int64_t sweeps = n * config_.iterations;
-  for (int it = 0; it < config_.iterations; ++it) solve(n, it == 0, ((sweeps + it) & 1) != 0);
+  for (int it = 0; it < config_.iterations; ++it) solve(n, it, ((sweeps + it) & 1) != 0);
   sanitize(static_cast<float>(h));
   if (!riders_.empty()) rides_on(), place_riders();  // after the frames' last move
   conds_stale_ = true;  // the sweeps moved what the conditions read (then it may all sleep)
 }
 
-void World::solve(std::int64_t n, bool first, bool odd) {
+void World::solve(std::int64_t n, int sweep, bool odd) {
+  const bool first = sweep == 0;
   const Solve s{x_.data(),    xp_.data(),    wk_.data(),    s_.data(),      sp_.data(),
                 swk_.data(),  s_lo_.data(),  s_hi_.data(),  bodies_.data(), rest_.data(),
                 coeffs_.data(), calm_.data(), config_.slop, odd,           n,
                 this,         sw_.data()};
   if (first && (active_dirty_ || sleep_changed_)) build_active();
   const Schedule& sc = sched_[config_.symmetric && odd ? 1 : 0];
-  const std::int32_t* const a = sc.active.data();
-  for (const Batch& b : sc.active_batches)
+  // Lightened records sit out the sweeps before the last light_iterations
+  // (their multipliers are still reset on the first).
+  const bool light = light_on_ && config_.iterations - sweep > config_.light_iterations;
+  if (first && light)
+    for (const Batch& b : sc.active_batches)
+      for_kind(b.kind, [&](auto& v) {
+        for (std::int32_t k = b.begin; k < b.end; ++k) {
+          auto& h = v[static_cast<std::size_t>(sc.active[static_cast<std::size_t>(k)])].head;
+          h.lambda = h.lambda_y = 0;
+        }
+      });
+  const std::int32_t* const a = light ? sc.light.data() : sc.active.data();
+  for (const Batch& b : light ? sc.light_batches : sc.active_batches)
     for_kind(b.kind, [&](auto& v) { solve_batch(v, a + b.begin, a + b.end, first, s); });
 }
 

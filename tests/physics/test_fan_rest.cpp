@@ -90,6 +90,9 @@ TEST_CASE("a quick first turn of a closed fan's cover opens it without sending t
     fan.finger_move(1, at, clock.t);
     worst = std::max(worst, fan.world().kinetic_energy());
   }
+  // Turned ~90 degrees away from the blades, the cover has opened the fan
+  // (the paper's cover drag), rather than swinging the blades along.
+  CHECK(fan.open() > 0.9f);
   fan.finger_end(1, at, {0, 0}, clock.t);
   // The ring (200x a blade) following a finger at 1800 px/s has ~3e8; a
   // spinning fan has 1e10.

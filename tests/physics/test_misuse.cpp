@@ -94,3 +94,12 @@ TEST_CASE("a rider that is out of range, pinned, its own frame or riding twice i
   CHECK(loud([] { Scene s; s.w.add_rider(s.w.add_particle({5, 5}, 1), 0, 1, {0.5f, 0}, 3); }));  // no such condition
   CHECK_FALSE(loud([&] { Scene s; s.w.add_rider(s.w.add_particle({5, 5}, 1), 0, 1, {0.5f, 0}, cond(s.w)); s.w.step(); }));
 }
+
+TEST_CASE("lightening no record, under no condition or a kind solved once a substep is reported at once",
+          "[world][misuse]") {
+  auto cond = [](World& w) { return w.add_condition([](const World&) { return true; }); };
+  CHECK(loud([&] { Scene s; s.w.lighten(ConstraintId{kind_of<Distance>(), 99}, cond(s.w)); }));
+  CHECK(loud([] { Scene s; s.w.lighten(s.blade.rod, 4); }));  // no such condition
+  CHECK(loud([&] { Scene s; s.w.lighten(s.w.add(Telekinesis{.p = 1}), cond(s.w)); }));
+  CHECK_FALSE(loud([&] { Scene s; s.w.lighten(s.blade.rod, cond(s.w)); s.w.step(); }));
+}
