@@ -122,12 +122,16 @@ void Fan::declare() {
     float further = std::max(P.sub_first_deg - P.sub_open_deg, 0.0f);  // the first, from its blade
     for (std::size_t j = 0; j < b.sub_body.size(); ++j) {
       const int q = world_.body(b.sub_body[j]).first;
+      // Where both gaps hold (most of the time: not bloomed, not in the
+      // grid) one record keeps the pair between them, at one projection.
+      const float widen = rad(P.sub_max_deg + further - P.closed_deg);
       AngleRange lo = ordering(range(q, q + 1, 0, kPi, b.bloom, rad(P.sub_min_deg)));
-      AngleRange hi = ordering(range(q, q + 1, -0.5f * kPi, rad(P.closed_deg), b.bloom, 0,
-                                     rad(P.sub_max_deg + further - P.closed_deg)));
-      lo.r0 = hi.r0 = r0, lo.r1 = hi.r1 = r0 + 1;
-      b.sub_order.push_back(world_.add(lo, Stiffness::rigid(), rule(Rule::sub_ordered, i, true)));
-      b.sub_order.push_back(world_.add(hi, Stiffness::rigid(), rule(Rule::blooming, i, true)));
+      AngleRange hi = ordering(range(q, q + 1, -0.5f * kPi, rad(P.closed_deg), b.bloom, 0, widen));
+      AngleRange both = ordering(range(q, q + 1, 0, rad(P.closed_deg), b.bloom, rad(P.sub_min_deg), widen));
+      lo.r0 = hi.r0 = both.r0 = r0, lo.r1 = hi.r1 = both.r1 = r0 + 1;
+      b.sub_order.push_back(world_.add(lo, Stiffness::rigid(), rule(Rule::sub_min_gap, i, true)));
+      b.sub_order.push_back(world_.add(hi, Stiffness::rigid(), rule(Rule::sub_max_gap, i, true)));
+      b.sub_order.push_back(world_.add(both, Stiffness::rigid(), rule(Rule::sub_gaps, i, true)));
       r0 = q, further = 0;
     }
     lighten_family(i);
@@ -202,8 +206,8 @@ void Fan::lighten_family(int i) {
   const Blade& b = blades_[i];
   const int trailing = rule(Rule::trailing, i);
   for (std::size_t j = 0; j < b.sub_body.size(); ++j)
-    for (ConstraintId id : {b.sub_rod[j], b.sub_pin[j], b.sub_slot[j], b.sub_order[2 * j], b.sub_order[2 * j + 1]})
-      world_.lighten(id, trailing);
+    for (ConstraintId id : {b.sub_rod[j], b.sub_pin[j], b.sub_slot[j]}) world_.lighten(id, trailing);
+  for (ConstraintId id : b.sub_order) world_.lighten(id, trailing);
 }
 
 int Fan::add_blade_body(glm::vec2 pivot, float angle, float length, float inverse_mass, ConstraintId* rod) {

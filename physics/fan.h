@@ -135,7 +135,7 @@ class Fan {
   // rule(r, i, true) is rule r and not carried(i).
   enum class Rule : std::uint8_t {
     ordered, spacing, grouped, pinned, locked, turning, loose, grid, blooming, family, anchored,
-    sub_ordered, sub_hinged, carried, trailing
+    sub_min_gap, sub_max_gap, sub_gaps, sub_hinged, carried, trailing
   };
   struct Blade {
     int body = -1, pivot = -1, tip = -1, bloom = -1;  // bloom: scalar
@@ -148,7 +148,7 @@ class Fan {
     mutable std::uint64_t carried_reading = ~0ull;
     int bloomed_at = 0;  // the count of blooms when it last bloomed: the latest is drawn on top
     std::vector<int> sub_body;
-    std::vector<ConstraintId> sub_order;  // each sub-blade's ordering pair (min, max gap), in order
+    std::vector<ConstraintId> sub_order;  // each sub-blade's ordering: min gap, max gap, both; in order
     std::vector<ConstraintId> sub_rod, sub_pin;  // each sub-blade's rod and hinge on its blade
     std::vector<ConstraintId> sub_hold;   // the grid's pull on each sub-blade's particles, pairs in order
     std::vector<ConstraintId> sub_slot;   // each sub-blade's place on the blade, times the bloom

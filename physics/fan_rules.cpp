@@ -48,11 +48,15 @@ bool Fan::holds(Rule r, int i) const {
   };
   switch (r) {
     case Rule::ordered: return magic_ && seated(i);
-    // Sub-blades keep their order on their blade, but not in the grid, where
-    // they fold onto it as it flies: with their minimum gaps on, bloomed
-    // families folding in flight fought the pull to their cells at the
-    // engine's speed cap for minutes (bench-soak --seed 6).
-    case Rule::sub_ordered: return magic_ && !grid_;
+    // Sub-blades keep their order on their blade (the minimum gap), within
+    // the maximum gap while they bloom or fold (sub_gaps: one record where
+    // both hold), but not in the grid, where they fold onto it as it flies:
+    // with their minimum gaps on, bloomed families folding in flight fought
+    // the pull to their cells at the engine's speed cap for minutes
+    // (bench-soak --seed 6).
+    case Rule::sub_min_gap: return magic_ && !grid_ && !blooming();
+    case Rule::sub_max_gap: return magic_ && grid_ && blooming();
+    case Rule::sub_gaps: return magic_ && !grid_ && blooming();
     case Rule::spacing: return magic_ && seated(i) && spacing();
     case Rule::grouped:
       return magic_ && seated(i) && !spacing() && !locked() && !grid_ && reorient_ < 0 && !held({Part::Kind::blade, i});
@@ -196,9 +200,9 @@ void Fan::weigh_held() {
       before = mine;
     }
     bool up = mine;  // the sub-blade before, or the blade itself
-    for (std::size_t k = 0; 2 * k + 1 < b.sub_order.size(); ++k) {
+    for (std::size_t k = 0; 3 * k + 2 < b.sub_order.size(); ++k) {
       const bool sub = held({Part::Kind::sub_blade, i, static_cast<int>(k)});
-      weigh(b.sub_order[2 * k], sub, up), weigh(b.sub_order[2 * k + 1], sub, up);
+      for (std::size_t g = 3 * k; g < 3 * k + 3; ++g) weigh(b.sub_order[g], sub, up);
       up = sub;
     }
   }
