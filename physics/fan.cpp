@@ -253,14 +253,18 @@ void Fan::finger_move(int id, glm::vec2 p, std::int64_t t_us) {
   const int i = f->part.blade;
   // Taken away, then brought back near its slot: it slots in now, and the
   // finger lets it go.
+  if (attached(i) || blades_[i].docking || !came_back(i)) return;
+  let_go(*f, {0, 0});
+  dock(i, params_.dock_s, slot_angle(i));
+}
+
+// A loose blade's hinge near the ring again, after it has been away since it
+// was torn off (so one just torn off does not slot straight back in).
+bool Fan::came_back(int i) {
   Blade& b = blades_[i];
   const float away = glm::length(world_.x(b.pivot) - world_.x(ring_));
-  if (attached(i) || b.docking) return;
   if (away > 2 * params_.attach_px) b.strayed = true;
-  if (b.strayed && away < params_.attach_px) {
-    let_go(*f, {0, 0});
-    dock(i, params_.dock_s, slot_angle(i));
-  }
+  return b.strayed && away < params_.attach_px;
 }
 
 void Fan::let_go(Finger& f, glm::vec2 v) {

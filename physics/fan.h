@@ -179,6 +179,7 @@ class Fan {
   void seat(int b, bool on);
   void torn(int b);
   void dock(int b, float seconds, float angle);
+  bool came_back(int b);  // loose, it has been away and its hinge is near the ring again
   void land_all(int b);
   void let_go(Finger& f, glm::vec2 velocity);
   void after_cover_release();

@@ -32,12 +32,18 @@ void Fan::land_all(int i) {
 }
 
 // After each step: a hinge that broke is a blade torn off; a docking blade
-// that arrived is seated on the ring.
+// that arrived is seated on the ring; a loose blade no finger holds that
+// has been away and lies near the ring again (the fan was brought to it, or
+// it coasted there) slots in, as one brought back by hand does.
 void Fan::on_step() {
   Carry::step(*this);
   for (int i = 0; i < blade_count(); ++i) {
     Blade& b = blades_[i];
-    if (b.was_seated && !seated(i)) torn(i);
+    if (!seated(i)) {
+      if (b.was_seated) torn(i);
+      if (!b.docking && magic_ && !grid_ && !held({Part::Kind::blade, i}) && came_back(i))
+        dock(i, params_.dock_s, slot_angle(i));
+    }
     if (b.docking && arrived(world_, b.flight)) {
       land_all(i);
       seat(i, true);

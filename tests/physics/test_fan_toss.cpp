@@ -144,3 +144,32 @@ TEST_CASE("tearing a blade off with the cover held jerks the rivet a few pixels 
   CHECK(peak <= 30);   // ...a small one
   CHECK(glm::length(tb.ring() - ring0) < 1);  // and back
 }
+
+TEST_CASE("a blade left lying away from the fan slots in when the fan is brought to it by its cover",
+          "[fan][detach]") {
+  Table tb;
+  tb.run(0.5);
+  const Part six{Part::Kind::blade, 6};
+  tear_off(tb, 6);
+  const int hinge = tb.fan.particles(six)[0];
+  // Carried 300 px further out and let go at rest: it stays where it lies.
+  const glm::vec2 from = tb.on(six, 0.9f), out = glm::normalize(tb.x(hinge) - tb.ring());
+  for (int k = 1; k <= 60; ++k) {
+    tb.t += kStep;
+    tb.fan.finger_move(1, from + 300.0f * (k / 60.0f) * out, tb.t);
+  }
+  tb.fan.finger_end(1, from + 300.0f * out, {0, 0}, tb.t);
+  tb.run(1);
+  REQUIRE_FALSE(tb.fan.attached(6));
+  const glm::vec2 lies = tb.x(hinge);
+  REQUIRE(glm::length(lies - tb.ring()) > 300);
+  // The fan dragged by its cover until its ring is beside the loose blade's
+  // rivet (no finger on the blade): it slots in, at its place between 5 and 7.
+  const glm::vec2 grip = tb.on(kCover, 0.3f), shift = lies - tb.ring() - 30.0f * out;
+  tb.drag(2, kCover, [&](float u) { return grip + u * shift; }, 1.0);
+  tb.run(1.5);
+  CHECK(tb.fan.attached(6));
+  CHECK(glm::length(tb.x(hinge) - tb.ring()) < 1);
+  CHECK(tb.rel(6) > deg(2));
+  CHECK(tb.rel(7) > deg(2));
+}
