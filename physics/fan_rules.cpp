@@ -71,8 +71,11 @@ bool Fan::holds(Rule r, int i) const {
     // Bloomed, sub-blades keep their places on the blade (the rivet's
     // friction): with none, a quick turn of the fan (a re-orient) whirled
     // them round the blade, half a turn off, where folding them fought the
-    // ordering for ever. A finger on one frees the family to leaf it.
-    case Rule::family: return magic_ && (blooming() || !held_family(i));
+    // ordering for ever. A finger on one frees the family to leaf it. In the
+    // grid the family lies folded on its blade (place_cells): a slot left
+    // on there, bloomed, fought that pull for ever (bench-soak: 42 of 56
+    // visits left moving in 40 days).
+    case Rule::family: return magic_ && !grid_ && (blooming() || !held_family(i));
     case Rule::anchored: return cover_fingers() == 0 && reorient_ < 0;
     case Rule::pinned: return cover_fingers() == 0;
     case Rule::sub_hinged: return true;

@@ -228,3 +228,41 @@ TEST_CASE("a bloomed family turns with its blade when the fan re-orients, and fo
   CHECK(fan.at_rest());
   for (int j = 0; j < 8; ++j) CHECK(std::abs(off_blade(j)) < 1);
 }
+
+// bench-soak (seeds 6, 15, 30, ...): left in the grid with families bloomed
+// there, the fan still moved a minute later (blades at 3-27 px/s): each
+// bloomed sub-blade's slot spring (its bloomed angle on the blade) fought
+// the grid's pull folding it onto its blade, and the two never agreed. 42 of
+// the 56 visits over 40 days left moving ended so.
+TEST_CASE("families bloomed in the grid lie folded on their blades and rest, and bloom when the grid is left",
+          "[fan][rest][grid]") {
+  Fan fan(demo_catalogue(), soak_sizes({960, 700}, -100));
+  Clock clock{fan};
+  fan.resize(1920, 1080, clock.t);
+  clock.run(3);
+  REQUIRE(fan.set_grid(true, clock.t));
+  clock.run(3);
+  const std::vector<int> bloomed{0, 3, 5, 7, 9};
+  for (int b : bloomed) {
+    fan.tap({Part::Kind::blade, b}, clock.t);
+    clock.run(0.2);
+  }
+  clock.run(5);
+  CHECK(fan.at_rest());
+  auto fold_deg = [&](int b, int k) {  // a sub-blade's angle off its blade
+    return std::fabs(wrapped_difference(fan.angle({Part::Kind::sub_blade, b, k}), fan.angle({Part::Kind::blade, b}))) *
+           180 / kPi;
+  };
+  for (int b : bloomed) {
+    INFO("blade " << b);
+    CHECK(fan.expanded(b));  // it comes home bloomed
+    for (int k = 0; k < 8; ++k) CHECK(fold_deg(b, k) < 1);
+  }
+  REQUIRE(fan.set_grid(false, clock.t));
+  clock.run(5);
+  CHECK(fan.at_rest());
+  for (int b : bloomed) {
+    INFO("blade " << b);
+    CHECK(fold_deg(b, 7) > 60);  // fanned out on its blade again
+  }
+}
