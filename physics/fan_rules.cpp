@@ -54,7 +54,11 @@ bool Fan::holds(Rule r, int i) const {
     // with their minimum gaps on, bloomed families folding in flight fought
     // the pull to their cells at the engine's speed cap for minutes
     // (bench-soak --seed 6).
-    case Rule::sub_min_gap: return magic_ && !grid_ && !blooming();
+    // A torn-off blade's family keeps its minimum gaps only while a finger
+    // leafs it; else its slots alone hold it: flung, a loose bloomed blade
+    // spun on at 2 850 px/s for minutes against the air's damping, fed by
+    // them (bench-soak --seed 4: with them off it stopped within 1.5 s).
+    case Rule::sub_min_gap: return magic_ && !grid_ && !blooming() && (seated(i) || held_family(i));
     case Rule::sub_max_gap: return magic_ && grid_ && blooming();
     case Rule::sub_gaps: return magic_ && !grid_ && blooming();
     case Rule::spacing: return magic_ && seated(i) && spacing();

@@ -10,3 +10,7 @@ add_test(NAME "bench-soak: a short day ends with the fan at rest, no NaN, every 
 # the grid at the engine's speed cap (five visits left the fan moving).
 add_test(NAME "bench-soak: six hours of seed 3 leave no visit with the fan still moving"
          COMMAND ${CMAKE_COMMAND} -DSOAK=$<TARGET_FILE:bench-soak> -DSEED=3 -DHOURS=6 -P ${CMAKE_CURRENT_SOURCE_DIR}/check_soak.cmake)
+# 21 hours of seed 4, where a flung bloomed blade, torn off, spun on at
+# 2 850 px/s for minutes (its family's minimum gaps fed it).
+add_test(NAME "bench-soak: 21 hours of seed 4 leave no torn-off blade spinning, no visit with the fan still moving"
+         COMMAND ${CMAKE_COMMAND} -DSOAK=$<TARGET_FILE:bench-soak> -DSEED=4 -DHOURS=21 -P ${CMAKE_CURRENT_SOURCE_DIR}/check_soak.cmake)
