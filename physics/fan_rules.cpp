@@ -48,16 +48,18 @@ bool Fan::holds(Rule r, int i) const {
   };
   switch (r) {
     case Rule::ordered: return magic_ && seated(i);
-    // Sub-blades keep their order on their blade (the minimum gap), within
-    // the maximum gap while they bloom or fold (sub_gaps: one record where
-    // both hold), but not in the grid, where they fold onto it as it flies:
-    // with their minimum gaps on, bloomed families folding in flight fought
-    // the pull to their cells at the engine's speed cap for minutes
-    // (bench-soak --seed 6).
-    // A torn-off blade's family keeps its minimum gaps only while a finger
-    // leafs it; else its slots alone hold it: flung, a loose bloomed blade
-    // spun on at 2 850 px/s for minutes against the air's damping, fed by
-    // them (bench-soak --seed 4: with them off it stopped within 1.5 s).
+    // A sub-blade's two gaps from the one before it: the minimum gap keeps
+    // their order, the maximum gap holds it near while the family blooms or
+    // folds; one record (sub_gaps) where both hold, each alone where only it
+    // does. No minimum gap in the grid, where the family folds onto its
+    // blade as it flies: bloomed families folding in flight fought the pull
+    // to their cells at the engine's speed cap for minutes (bench-soak
+    // --seed 6). Nor on a torn-off bloomed blade unless a finger leafs the
+    // family (its slots hold it): flung, one spun on at 2 850 px/s for
+    // minutes against the air's damping, fed by them (bench-soak --seed 4:
+    // with them off it stopped within 1.5 s). (Dropping them from a loose
+    // blooming family's sub_gaps too, for symmetry, left 11 soak visits
+    // moving in 40 days against 5: not done.)
     case Rule::sub_min_gap: return magic_ && !grid_ && !blooming() && (seated(i) || held_family(i));
     case Rule::sub_max_gap: return magic_ && grid_ && blooming();
     case Rule::sub_gaps: return magic_ && !grid_ && blooming();
