@@ -23,6 +23,13 @@ constexpr std::size_t kLookAhead = 8;
 // below: the layer's antialiased edge reaches half a pixel in, its bilinear
 // sampling half a texel more, its quarter-pixel size an eighth more.
 constexpr float kCoreDepth = 1.5f;
+// What a piece costs llvmpipe here, in ns (tools: a bench of strips of 3 to
+// 48 px and of triangle batches): a textured, blended layer 3.7 a pixel,
+// 13.8 a pixel of edge (a 3 px strip costs 13 a pixel, a 48 px one 4.3),
+// 450 a triangle; the untextured background about a third a pixel. Cuts by
+// these halve the triangles of a bloomed fan at the same pixels.
+constexpr ShadeCost kLayerCost{3.7f, 13.8f, 450};
+constexpr ShadeCost kBackgroundCost{1.3f, 13.8f, 300};
 
 int quantise(float v) { return static_cast<int>(std::lround(std::clamp(v, 0.0f, 16000.0f) * kQuant)); }
 
@@ -86,7 +93,7 @@ void GpuPainter::draw_background(int w, int h) {
   for (const Damage::Rect& r : damage_.rects())
     parts_.push_back(box_polygon({static_cast<float>(r.x0), static_cast<float>(r.y0)},
                                  {static_cast<float>(r.x1), static_cast<float>(r.y1)}));
-  for (const Convex& q : inner_) subtract(parts_, q, scratch_, 48 + damage_.rects().size());
+  for (const Convex& q : inner_) subtract(parts_, q, scratch_, 48 + damage_.rects().size(), &kBackgroundCost);
   verts_.clear(), indices_.clear();
   const glm::vec2 cell{fw / kBackgroundCells, fh / kBackgroundCells};
   auto colour = [&](glm::vec2 p) {
@@ -163,6 +170,9 @@ const Layer* GpuPainter::shadow(const DrawItem& it) {
       pixels_[static_cast<std::size_t>(y) * w + x] = static_cast<std::uint32_t>(std::lround(a * 255)) << 24;
     }
   Layer& put = shadows_.put(key, make(w, h, origin, {1, 0}, pixels_));
+  // Nearest texels: a quarter cheaper on llvmpipe than bilinear, and the
+  // blur's steepest slope (~9 levels a pixel) keeps the error under 5 levels.
+  if (put.texture) SDL_SetTextureScaleMode(put.texture, SDL_ScaleModeNearest);
   return put.texture ? &put : nullptr;
 }
 
@@ -237,8 +247,8 @@ void GpuPainter::quad(const Layer& l, glm::vec2 at, glm::vec2 axis) {
 // What the shapes above item `from` (and the cover, always last) leave of `parts`.
 void GpuPainter::cut(std::vector<Convex>& parts, std::size_t from) {
   const std::size_t n = inner_.size();
-  for (std::size_t j = from; j < n && j < from + kLookAhead; ++j) subtract(parts, inner_[j], scratch_);
-  if (n > 0 && from + kLookAhead < n) subtract(parts, inner_[n - 1], scratch_);
+  for (std::size_t j = from; j < n && j < from + kLookAhead; ++j) subtract(parts, inner_[j], scratch_, 64, &kLayerCost);
+  if (n > 0 && from + kLookAhead < n) subtract(parts, inner_[n - 1], scratch_, 64, &kLayerCost);
 }
 
 void GpuPainter::draw(const DrawList& list, const Overlay* overlay, const Style& style, int w, int h) {

@@ -51,6 +51,24 @@ void Convex::finish() {
   if (hi.x - lo.x < 0.01f || hi.y - lo.y < 0.01f) n = 0;
 }
 
+float Convex::area() const {
+  float twice = 0;
+  for (int i = 0; i < n; ++i) {
+    const glm::vec2 p = v[i], q = v[(i + 1) % n];
+    twice += p.x * q.y - p.y * q.x;
+  }
+  return std::abs(twice) / 2;
+}
+
+float Convex::perimeter() const {
+  float sum = 0;
+  for (int i = 0; i < n; ++i) {
+    const glm::vec2 d = v[(i + 1) % n] - v[i];
+    sum += std::sqrt(d.x * d.x + d.y * d.y);
+  }
+  return sum;
+}
+
 Convex clip_box(const Convex& p, glm::vec2 lo, glm::vec2 hi) {
   Convex c = clip(p, {1, 0}, hi.x);
   c = clip(c, {-1, 0}, -lo.x);
@@ -96,7 +114,8 @@ Convex inner_polygon(const BladeShape& s, float depth) {
   return p;
 }
 
-void subtract(std::vector<Convex>& pieces, const Convex& q, std::vector<Convex>& scratch, std::size_t limit) {
+void subtract(std::vector<Convex>& pieces, const Convex& q, std::vector<Convex>& scratch, std::size_t limit,
+              const ShadeCost* cost) {
   if (q.empty()) return;
   scratch.clear();
   for (const Convex& p : pieces) {
@@ -109,14 +128,23 @@ void subtract(std::vector<Convex>& pieces, const Convex& q, std::vector<Convex>&
     for (int i = 0; i < q.n; ++i) centre += q.v[i];
     centre /= static_cast<float>(q.n);
     Convex rest = p;
+    const std::size_t first = scratch.size();
+    float left = 0;  // what the pieces outside q cost
     for (int i = 0; i < q.n && !rest.empty(); ++i) {
       const glm::vec2 s = q.v[i], e = q.v[(i + 1) % q.n];
       glm::vec2 a{e.y - s.y, s.x - e.x};  // an edge normal
       float c = a.x * s.x + a.y * s.y;
       if (a.x * centre.x + a.y * centre.y > c) a = -a, c = -c;  // q lies where dot(a, x) <= c
-      Convex outside = clip(rest, -a, -c);
-      if (!outside.empty()) scratch.push_back(outside);
+      const Convex outside = clip(rest, -a, -c);
+      if (!outside.empty()) {
+        scratch.push_back(outside);
+        if (cost) left += cost->of(outside);
+      }
       rest = clip(rest, a, c);
+    }
+    if (cost && left >= cost->of(p)) {  // not worth it: drawn whole, q paints over it
+      scratch.resize(first);
+      scratch.push_back(p);
     }
   }
   pieces.swap(scratch);

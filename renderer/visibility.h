@@ -22,6 +22,20 @@ struct Convex {
   glm::vec2 lo{0, 0}, hi{0, 0};  // bounding box, kept by finish()
   bool empty() const { return n < 3; }
   void finish();
+  float area() const;
+  float perimeter() const;
+};
+
+// What drawing a piece costs a rasteriser that shades in small blocks
+// (llvmpipe: 4x4 pixels, 64-pixel tiles): its pixels, its edges (along which
+// blocks are only partly covered but shaded whole, and edges are set up and
+// binned), and each triangle's setup. A cut that hides a few pixels but
+// leaves slivers costs more than it saves.
+struct ShadeCost {
+  float per_px = 0, per_edge_px = 0, per_triangle = 0;  // any one unit (ns here)
+  float of(const Convex& c) const {
+    return c.empty() ? 0 : per_px * c.area() + per_edge_px * c.perimeter() + per_triangle * (c.n - 2);
+  }
 };
 
 // Every pixel within `reach` of the inner triangle (reach = radius: the shape
@@ -39,7 +53,9 @@ Convex clip_box(const Convex& p, glm::vec2 lo, glm::vec2 hi);
 
 // Cuts `q` out of every piece (pieces wholly inside it go). `scratch` is
 // reused; `limit` caps the pieces (beyond it a piece is kept whole: drawing
-// too much is only slower).
-void subtract(std::vector<Convex>& pieces, const Convex& q, std::vector<Convex>& scratch, std::size_t limit = 64);
+// too much is only slower), and so does `cost` where given: a piece is cut
+// only where what is left of it costs less to draw than it does whole.
+void subtract(std::vector<Convex>& pieces, const Convex& q, std::vector<Convex>& scratch, std::size_t limit = 64,
+              const ShadeCost* cost = nullptr);
 
 }  // namespace fandeck

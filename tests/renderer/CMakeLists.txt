@@ -1,5 +1,6 @@
 fandeck_add_test(test-renderer
   SOURCES test_renderer.cpp test_blade_shape.cpp test_text_cache.cpp test_bloom.cpp test_damage.cpp
+    test_visibility.cpp
   LIBS fandeck_renderer fandeck_physics)
 
 # The GPU path against the CPU reference, under SDL's offscreen driver (Mesa
