@@ -93,7 +93,7 @@ void GpuPainter::draw_background(int w, int h) {
   for (const Damage::Rect& r : damage_.rects())
     parts_.push_back(box_polygon({static_cast<float>(r.x0), static_cast<float>(r.y0)},
                                  {static_cast<float>(r.x1), static_cast<float>(r.y1)}));
-  for (const Convex& q : inner_) subtract(parts_, q, scratch_, 48 + damage_.rects().size(), &kBackgroundCost);
+  for (const Convex& q : inner_) subtract(parts_, q, scratch_, 256 + damage_.rects().size(), &kBackgroundCost);
   verts_.clear(), indices_.clear();
   const glm::vec2 cell{fw / kBackgroundCells, fh / kBackgroundCells};
   auto colour = [&](glm::vec2 p) {

@@ -117,30 +117,46 @@ Convex inner_polygon(const BladeShape& s, float depth) {
 void subtract(std::vector<Convex>& pieces, const Convex& q, std::vector<Convex>& scratch, std::size_t limit,
               const ShadeCost* cost) {
   if (q.empty()) return;
+  // q as half-planes dot(a, x) <= c (counter-clockwise or not: the sign is
+  // taken from its centre), found once for all the pieces.
+  glm::vec2 centre{0, 0};
+  for (int i = 0; i < q.n; ++i) centre += q.v[i];
+  centre /= static_cast<float>(q.n);
+  std::array<glm::vec2, Convex::kMax> normal;
+  std::array<float, Convex::kMax> offset;
+  for (int i = 0; i < q.n; ++i) {
+    const glm::vec2 s = q.v[i], e = q.v[(i + 1) % q.n];
+    glm::vec2 a{e.y - s.y, s.x - e.x};
+    float c = a.x * s.x + a.y * s.y;
+    if (a.x * centre.x + a.y * centre.y > c) a = -a, c = -c;
+    normal[i] = a, offset[i] = c;
+  }
+  // Some edge of q has all of p on its outer side: they do not overlap (most
+  // boxes that overlap hold polygons that do not: blades lie slanted).
+  auto apart = [&](const Convex& p) {
+    for (int i = 0; i < q.n; ++i) {
+      int out = 0;
+      while (out < p.n && normal[i].x * p.v[out].x + normal[i].y * p.v[out].y >= offset[i]) ++out;
+      if (out == p.n) return true;
+    }
+    return false;
+  };
   scratch.clear();
   for (const Convex& p : pieces) {
-    if (disjoint(p, q) || scratch.size() + q.n > limit) {
+    if (disjoint(p, q) || scratch.size() + q.n > limit || apart(p)) {
       scratch.push_back(p);
       continue;
     }
-    // Walk q's edges (counter-clockwise or not: the sign is taken from its centre).
-    glm::vec2 centre{0, 0};
-    for (int i = 0; i < q.n; ++i) centre += q.v[i];
-    centre /= static_cast<float>(q.n);
     Convex rest = p;
     const std::size_t first = scratch.size();
     float left = 0;  // what the pieces outside q cost
     for (int i = 0; i < q.n && !rest.empty(); ++i) {
-      const glm::vec2 s = q.v[i], e = q.v[(i + 1) % q.n];
-      glm::vec2 a{e.y - s.y, s.x - e.x};  // an edge normal
-      float c = a.x * s.x + a.y * s.y;
-      if (a.x * centre.x + a.y * centre.y > c) a = -a, c = -c;  // q lies where dot(a, x) <= c
-      const Convex outside = clip(rest, -a, -c);
+      const Convex outside = clip(rest, -normal[i], -offset[i]);
       if (!outside.empty()) {
         scratch.push_back(outside);
         if (cost) left += cost->of(outside);
       }
-      rest = clip(rest, a, c);
+      rest = clip(rest, normal[i], offset[i]);
     }
     if (cost && left >= cost->of(p)) {  // not worth it: drawn whole, q paints over it
       scratch.resize(first);
