@@ -143,6 +143,7 @@ class Fan {
     Flight flight;
     std::vector<Flight> sub_flight;  // folded along, so they bring no swing of their own
     bool was_seated = true, docking = false, strayed = false;  // strayed: taken away since torn off
+    bool tangled = false;  // its family let go out of order: the orderings wait till the slots have it home
     float grid_rel = 0;  // angle from the cover before the grid (undo)
     mutable bool carried = false;  // carried_now's: carried() at condition reading carried_reading
     mutable std::uint64_t carried_reading = ~0ull;
@@ -170,6 +171,7 @@ class Fan {
   float sub_hinge() const;
   std::array<float, 2> folded_at() const;  // a folded sub-blade's ends, as shares of its blade from the ring
   bool trailing(int i) const;
+  bool in_order(int i) const;  // its family's orderings hold: not tangled, or a finger leafs it
   bool carried_now(int i) const;
   bool seated(int b) const { return world_.get<Hinge>(blades_[b].hinge).head.enabled; }
   bool spacing() const;
@@ -188,6 +190,7 @@ class Fan {
   void capture_lock();
   void capture_group(bool even);
   void capture_family(int blade, bool even);
+  void untangle(int blade);  // after a step: a tangled family home at its slots is in order again
   void aim(ConstraintId id, float angle);
   void place_cells();
   void capture_grid_rel(float cover);

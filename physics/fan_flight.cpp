@@ -34,7 +34,8 @@ void Fan::land_all(int i) {
 // After each step: a hinge that broke is a blade torn off; a docking blade
 // that arrived is seated on the ring; a loose blade no finger holds that
 // has been away and lies near the ring again (the fan was brought to it, or
-// it coasted there) slots in, as one brought back by hand does.
+// it coasted there) slots in, as one brought back by hand does; a tangled
+// family that its slots brought home is in order again.
 void Fan::on_step() {
   Carry::step(*this);
   for (int i = 0; i < blade_count(); ++i) {
@@ -44,6 +45,7 @@ void Fan::on_step() {
       if (!b.docking && magic_ && !grid_ && !held({Part::Kind::blade, i}) && came_back(i))
         dock(i, params_.dock_s, slot_angle(i));
     }
+    untangle(i);
     if (b.docking && arrived(world_, b.flight)) {
       land_all(i);
       seat(i, true);

@@ -60,9 +60,12 @@ bool Fan::holds(Rule r, int i) const {
     // with them off it stopped within 1.5 s). (Dropping them from a loose
     // blooming family's sub_gaps too, for symmetry, left 11 soak visits
     // moving in 40 days against 5: not done.)
-    case Rule::sub_min_gap: return magic_ && !grid_ && !blooming() && (seated(i) || held_family(i));
+    // A tangled family (let go out of order) has no gaps out of the grid
+    // till its slots bring it home.
+    case Rule::sub_min_gap:
+      return magic_ && !grid_ && !blooming() && (seated(i) || held_family(i)) && in_order(i);
     case Rule::sub_max_gap: return magic_ && grid_ && blooming();
-    case Rule::sub_gaps: return magic_ && !grid_ && blooming();
+    case Rule::sub_gaps: return magic_ && !grid_ && blooming() && in_order(i);
     case Rule::spacing: return magic_ && seated(i) && spacing();
     case Rule::grouped:
       return magic_ && seated(i) && !spacing() && !locked() && !grid_ && reorient_ < 0 && !held({Part::Kind::blade, i});
@@ -251,19 +254,51 @@ void Fan::capture_group(bool even) {
 // A family's places on its blade, per unit of bloom: the even slots (a new
 // bloom), or where its sub-blades are (let go, bloomed), kept in order and
 // a minimum gap apart as the ordering will hold them.
+//
+// Let go out of order (a sub-blade leafed round the back of the rivet, past
+// the half turn where the ordering's measure wraps, lies behind the one
+// before it), the family is tangled: each gap, satisfied the wrong way
+// round, pushed the next sub-blade along as the slot pulled this one home,
+// and the family fought itself for minutes at 100 px/s and more
+// (bench-soak --seed 17, visit 16). Its orderings then wait till the slots
+// alone have brought every sub-blade home (untangle), passing the others as
+// cards swing back on a rivet. Behind means by more than 10 degrees: a
+// family merely squeezed by a finger (closer than the minimum gap) is in
+// order.
 void Fan::capture_family(int i, bool even) {
   const FanParams& P = params_;
-  const Blade& b = blades_[i];
+  Blade& b = blades_[i];
   even = even || world_.scalar(b.bloom) < 0.999f;  // still opening: the bloom's own spacing
-  const float blade = angle({Part::Kind::blade, i});
-  float prev = 0;
+  const float blade = angle({Part::Kind::blade, i}), gap = rad(P.sub_min_deg);
+  float prev = 0, before = 0;  // the slot and the angle of the one before (the blade for the first)
+  bool tangled = false;
   for (std::size_t j = 0; j < b.sub_slot.size(); ++j) {
     float a = rad(P.sub_first_deg + P.sub_open_deg * static_cast<float>(j));
-    if (!even) a = std::clamp(wrapped_difference(angle({Part::Kind::sub_blade, i, static_cast<int>(j)}), blade),
-                              prev + rad(P.sub_min_deg), kPi);
+    if (!even) {
+      const float at = wrapped_difference(angle({Part::Kind::sub_blade, i, static_cast<int>(j)}), blade);
+      tangled = tangled || at < before - rad(10);
+      a = std::clamp(at, std::min(prev + gap, kPi), kPi);
+      before = at;
+    }
     AngleRange& s = world_.get<AngleRange>(b.sub_slot[j]);
     s.lo_per_scalar = s.hi_per_scalar = prev = a;
   }
+  if (!even && tangled != b.tangled) b.tangled = tangled, world_.conditions_changed();
+}
+
+bool Fan::in_order(int i) const { return !blades_[i].tangled || held_family(i); }
+
+void Fan::untangle(int i) {
+  Blade& b = blades_[i];
+  if (!b.tangled || held_family(i)) return;
+  const float blade = angle({Part::Kind::blade, i}), bloom = world_.scalar(b.bloom);
+  for (std::size_t j = 0; j < b.sub_slot.size(); ++j) {
+    const AngleRange& s = world_.get<AngleRange>(b.sub_slot[j]);
+    const float at = wrapped_difference(angle({Part::Kind::sub_blade, i, static_cast<int>(j)}), blade);
+    if (std::abs(wrapped_difference(at, s.lo + s.lo_per_scalar * bloom)) > rad(2)) return;
+  }
+  b.tangled = false;
+  world_.conditions_changed();
 }
 
 void Fan::capture_lock() {

@@ -266,3 +266,41 @@ TEST_CASE("families bloomed in the grid lie folded on their blades and rest, and
     CHECK(fold_deg(b, 7) > 60);  // fanned out on its blade again
   }
 }
+
+// bench-soak --seed 17, visit 16: a bloomed sub-blade leafed round the back
+// of its rivet and let go there lay behind the one before it, where each
+// gap, satisfied the wrong way round, pushed the next along as the slot
+// pulled this one home: the family fought itself for minutes (sub-blades at
+// 100 px/s and more). Let go tangled, it swings home on its slots.
+TEST_CASE("a bloomed sub-blade leafed round the back of its rivet and let go swings home and the family rests in order",
+          "[fan][rest][bloom]") {
+  for (const float turn : {-200.0f, 200.0f, -300.0f}) {
+    Fan fan(demo_catalogue(), soak_sizes({960, 540}, -100));
+    Clock clock{fan};
+    fan.resize(1920, 1080, clock.t);
+    clock.run(1);
+    const Part blade{Part::Kind::blade, 3}, sub{Part::Kind::sub_blade, 3, 1};
+    fan.tap(blade, clock.t);
+    clock.run(2);
+    const auto [p, q] = fan.particles(sub);
+    const glm::vec2 c = fan.world().x(p);
+    const float r = 0.8f * glm::length(fan.world().x(q) - c), a0 = fan.angle(sub), turn_rad = turn * kPi / 180;
+    auto at = [&](float u) { return c + r * glm::vec2{std::cos(a0 + u * turn_rad), std::sin(a0 + u * turn_rad)}; };
+    REQUIRE(fan.finger_begin(1, sub, at(0), clock.t));
+    for (int k = 1; k <= 180; ++k) {
+      clock.t += 1000000 / 120 + 1;
+      fan.finger_move(1, at(k / 180.0f), clock.t);
+    }
+    fan.finger_end(1, at(1), {0, 0}, clock.t);
+    clock.run(6);
+    INFO("turned " << turn << " degrees");
+    CHECK(fan.at_rest());
+    float prev = 0;
+    for (int j = 0; j < 8; ++j) {
+      const float off = wrapped_difference(fan.angle({Part::Kind::sub_blade, 3, j}), fan.angle(blade)) * 180 / kPi;
+      INFO("sub-blade " << j << " at " << off << " degrees off its blade");
+      CHECK(off > prev + 4);  // in order, a minimum gap apart
+      prev = off;
+    }
+  }
+}
