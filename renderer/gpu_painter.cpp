@@ -23,12 +23,13 @@ constexpr std::size_t kLookAhead = 8;
 // below: the layer's antialiased edge reaches half a pixel in, its bilinear
 // sampling half a texel more, its quarter-pixel size an eighth more.
 constexpr float kCoreDepth = 1.5f;
-// What a piece costs llvmpipe here, in ns, fitted to rotated strips 3 to 48
-// px wide and to batches of small triangles drawn through SDL_RenderGeometry
-// and timed with glFinish on this 2-core box: a textured, blended layer 3.7
-// a pixel, 13.8 a pixel of edge (a 3 px strip costs 13 a pixel, a 48 px one
-// 4.3), 450 a triangle; the untextured background about a third a pixel.
-// Cuts by these halve the triangles of a bloomed fan at the same pixels.
+// What a piece costs llvmpipe here, in ns (`bench-render --shade-costs`:
+// rotated strips 3 to 48 px wide and batches of small triangles, through
+// SDL_RenderGeometry, timed with glFinish on this 2-core box): a textured,
+// blended layer ~3.5 a pixel and 14-24 a pixel of edge (a 3 px strip costs
+// 13-19 a pixel, a 48 px one 4.3), 450-850 a triangle; flat colour ~1.5 a
+// pixel. Cuts by these halve the triangles of a bloomed fan at the same
+// pixels; within those ranges the frame time does not move.
 constexpr ShadeCost kLayerCost{3.7f, 13.8f, 450};
 constexpr ShadeCost kBackgroundCost{1.3f, 13.8f, 300};
 

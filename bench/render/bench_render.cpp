@@ -1,4 +1,4 @@
-// bench-render [--frames N] [--renderer cpu|gpu|auto] [--size WxH] [--sample PNG]: the cost
+// bench-render [--frames N] [--renderer cpu|gpu|auto] [--size WxH] [--sample PNG] [--shade-costs]: the cost
 // of one frame of a 12-blade fan whose blades each carry 8 sub-blades (one
 // bloomed, the others' children beneath them: "fan") and of the worst case,
 // all 96 sub-blades bloomed ("bloomed"), at 1920x1080 and 3840x2160, on the
@@ -15,6 +15,8 @@
 //                "still_ms_mean"      the same frame drawn again (nothing changed)}...],
 //    "frames", "font", "gpu_device"}
 // --sample also writes a picture of a plausible open fan at 1280x800.
+// --shade-costs prints only {"shade_costs":{...}}: what a piece costs the GL
+// underneath by its pixels, edges and triangles (bench/render/shade_costs.h).
 #include <stdlib.h>
 #include <time.h>
 
@@ -27,6 +29,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "bench/render/shade_costs.h"
 #include "renderer/renderer.h"
 #include "tests/renderer/sample_fan.h"
 
@@ -117,13 +120,16 @@ bool bench_size(Backend backend, int w, int h, int frames, nlohmann::json& resul
 int main(int argc, char** argv) {
   int frames = 60;
   std::string sample, only, size_only;
+  bool costs = false;
   for (int i = 1; i < argc; ++i) {
     if (!std::strcmp(argv[i], "--frames") && i + 1 < argc) frames = std::max(1, std::atoi(argv[++i]));
     else if (!std::strcmp(argv[i], "--sample") && i + 1 < argc) sample = argv[++i];
     else if (!std::strcmp(argv[i], "--renderer") && i + 1 < argc) only = argv[++i];
     else if (!std::strcmp(argv[i], "--size") && i + 1 < argc) size_only = argv[++i];
+    else if (!std::strcmp(argv[i], "--shade-costs")) costs = true;
     else {
-      std::fprintf(stderr, "usage: bench-render [--frames N] [--renderer cpu|gpu|auto] [--size WxH] [--sample PNG]\n");
+      std::fprintf(stderr,
+                   "usage: bench-render [--frames N] [--renderer cpu|gpu|auto] [--size WxH] [--sample PNG] [--shade-costs]\n");
       return 2;
     }
   }
@@ -133,6 +139,10 @@ int main(int argc, char** argv) {
     return 2;
   }
   setenv("SDL_VIDEODRIVER", "offscreen", 0);  // headless unless told otherwise
+  if (costs) {
+    std::printf("%s\n", nlohmann::json{{"shade_costs", bench::shade_costs()}}.dump().c_str());
+    return 0;
+  }
   nlohmann::json out{{"frames", frames}}, results = nlohmann::json::array();
   const std::pair<int, int> sizes[2] = {{1920, 1080}, {3840, 2160}};
   for (Backend b : {Backend::cpu, Backend::gpu}) {
