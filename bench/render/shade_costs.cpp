@@ -9,6 +9,8 @@
 
 #include <SDL.h>
 
+#include "renderer/layer.h"
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -34,8 +36,21 @@ struct Gl {
   }
 };
 
-// Quads of w x len px turned by `angle`, tiled over the screen; the best
-// of nine passes, in ms, and the pixels they cover.
+// One draw of the geometry, the GL's work included: the fastest of nine, in ms.
+double best_ms(Gl& g, SDL_Texture* texture, const std::vector<SDL_Vertex>& v, const std::vector<int>& idx) {
+  double best = 1e9;
+  for (int pass = 0; pass < 9; ++pass) {
+    const auto t0 = std::chrono::steady_clock::now();
+    SDL_RenderGeometry(g.r, texture, v.data(), static_cast<int>(v.size()), idx.data(), static_cast<int>(idx.size()));
+    SDL_RenderFlush(g.r);
+    g.finish();
+    best = std::min(best, std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
+  }
+  return best;
+}
+
+// Quads of w x len px turned by `angle`, tiled over the screen: ms, and the
+// pixels they cover.
 double draw_quads(Gl& g, float w, float len, float angle, bool textured, double* px) {
   std::vector<SDL_Vertex> v;
   std::vector<int> idx;
@@ -51,17 +66,8 @@ double draw_quads(Gl& g, float w, float len, float angle, bool textured, double*
       idx.insert(idx.end(), {b, b + 1, b + 2, b, b + 2, b + 3});
       area += static_cast<double>(w) * len;
     }
-  double best = 1e9;
-  for (int pass = 0; pass < 9; ++pass) {
-    const auto t0 = std::chrono::steady_clock::now();
-    SDL_RenderGeometry(g.r, textured ? g.layer : nullptr, v.data(), static_cast<int>(v.size()), idx.data(),
-                       static_cast<int>(idx.size()));
-    SDL_RenderFlush(g.r);
-    g.finish();
-    best = std::min(best, std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
-  }
   *px = area;
-  return best;
+  return best_ms(g, textured ? g.layer : nullptr, v, idx);
 }
 
 // n triangles of a few pixels each: what one costs beyond its pixels.
@@ -76,15 +82,7 @@ double draw_triangles(Gl& g, int n) {
     v.push_back({{x + 0.8f, y + 4}, {255, 255, 255, 255}, {0, 1}});
     idx.insert(idx.end(), {b, b + 1, b + 2});
   }
-  double best = 1e9;
-  for (int pass = 0; pass < 9; ++pass) {
-    const auto t0 = std::chrono::steady_clock::now();
-    SDL_RenderGeometry(g.r, g.layer, v.data(), static_cast<int>(v.size()), idx.data(), static_cast<int>(idx.size()));
-    SDL_RenderFlush(g.r);
-    g.finish();
-    best = std::min(best, std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
-  }
-  return best;
+  return best_ms(g, g.layer, v, idx);
 }
 
 bool open(Gl& g, std::string* error) {
@@ -94,14 +92,9 @@ bool open(Gl& g, std::string* error) {
   g.finish = reinterpret_cast<void (*)()>(SDL_GL_GetProcAddress("glFinish"));
   if (!g.r || !g.finish) return *error = std::string("no accelerated renderer: ") + SDL_GetError(), false;
   g.target = SDL_CreateTexture(g.r, SDL_PIXELFORMAT_ARGB8888, SDL_TEXTUREACCESS_TARGET, kW, kH);
-  g.layer = SDL_CreateTexture(g.r, SDL_PIXELFORMAT_ARGB8888, SDL_TEXTUREACCESS_STATIC, 320, 64);
+  // A layer as the GPU path makes one: premultiplied, translucent, bilinear.
+  g.layer = upload_layer(g.r, 320, 64, std::vector<std::uint32_t>(320 * 64, 0xC0603018u));
   if (!g.target || !g.layer) return *error = SDL_GetError(), false;
-  const std::vector<std::uint32_t> px(320 * 64, 0xC0603018u);  // premultiplied, translucent
-  SDL_UpdateTexture(g.layer, nullptr, px.data(), 320 * 4);
-  SDL_SetTextureBlendMode(g.layer, SDL_ComposeCustomBlendMode(SDL_BLENDFACTOR_ONE, SDL_BLENDFACTOR_ONE_MINUS_SRC_ALPHA,
-                                                              SDL_BLENDOPERATION_ADD, SDL_BLENDFACTOR_ONE,
-                                                              SDL_BLENDFACTOR_ONE_MINUS_SRC_ALPHA, SDL_BLENDOPERATION_ADD));
-  SDL_SetTextureScaleMode(g.layer, SDL_ScaleModeLinear);
   SDL_SetRenderTarget(g.r, g.target);
   SDL_SetRenderDrawBlendMode(g.r, SDL_BLENDMODE_NONE);
   return true;
